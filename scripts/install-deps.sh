@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian packages sabpi needs. A quick no-op when everything is there.
+# Usage: scripts/install-deps.sh [--bench]   (--bench adds OMPL, the optional comparison)
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ clang-14 clang-format-14 libclang-rt-14-dev pkg-config
+  libeigen3-dev                       # the library's only dependency
+  doctest-dev mona                    # tests, MONA as the LTLf oracle
+  libbenchmark-dev                    # benchmarks
+  libcli11-dev nlohmann-json3-dev     # the sabpi command-line tool
+)
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(libompl-dev)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
