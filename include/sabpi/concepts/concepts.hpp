@@ -53,14 +53,17 @@ concept Dynamics = requires(const D& d, const typename D::State& x, const typena
   { d.control_upper() } -> std::convertible_to<typename D::Control>;
 };
 
-/// \brief Dynamics with a Euclidean projection for spatial indexes.
+/// \brief Dynamics whose metric a spatial index can prune with.
 ///
-/// Must provide: `project(x)` returning a fixed-size Eigen vector such that the Euclidean
-/// distance between projections is the (or approximates the) dynamics' metric.
-/// The compiler cannot check: that the approximation is good enough for the user's purpose.
+/// Must provide: `box_distance_bound(q, lo, hi)`, a lower bound on `distance(q, p)` over every
+/// state `p` with `lo <= p <= hi` coordinate-wise (the cell of a k-d tree). It is 0 for
+/// coordinates the metric ignores, and must account for wrap-around (angles).
+/// The compiler cannot check: that it is a true lower bound (a violated bound makes the
+/// nearest-neighbour search return a node that is not the nearest).
+/// Satisfied by: every library model; `SpatialIndex` falls back to a scan without it.
 template <class D>
-concept ProjectedDynamics = Dynamics<D> && requires(const D& d, const typename D::State& x) {
-  {d.project(x)};
+concept IndexableDynamics = Dynamics<D> && requires(const D& d, const typename D::State& x) {
+  { d.box_distance_bound(x, x, x) } -> std::convertible_to<double>;
 };
 
 }  // namespace sabpi
