@@ -1,0 +1,316 @@
+#pragma once
+/// \file
+/// `SpatialIndex`: exact nearest neighbour under a generic metric, with cheap inserts and a
+/// cheap rebuild, for the RRT-style Explore step (DESIGN §2): the index is rebuilt from the
+/// selected policy subtree every iteration, then takes k queries interleaved with inserts.
+///
+/// Structure: the logarithmic method of Bentley and Saxe ("Decomposable searching problems I:
+/// Static-to-dynamic transformation", J. Algorithms 1(4), 1980) over static k-d trees
+/// (Bentley, "Multidimensional binary search trees used for associative searching", CACM
+/// 18(9), 1975) with a tight bounding box per node, searched branch-and-bound with the
+/// metric's `box_distance_bound`. See docs/spatial_index.md for the design and the figures.
+
+#include <algorithm>
+#include <cassert>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "sabpi/spatial/brute_force_index.hpp"
+#include "sabpi/spatial/metric.hpp"
+#include "sabpi/spatial/neighbor.hpp"
+
+namespace sabpi {
+
+/// Runtime knobs of `SpatialIndex` (designated initialisers: `{.leaf_size = 16}`).
+struct SpatialIndexParams {
+  /// A k-d node with at most this many points is a leaf, scanned linearly. At least 1.
+  std::uint32_t leaf_size = 8;
+  /// Inserted points wait in a linear buffer; when it holds this many they are merged into the
+  /// forest. At least 1.
+  std::uint32_t buffer_size = 32;
+};
+
+/// \brief Exact nearest-neighbour index over points `P` under `Metric`, with inserts.
+///
+/// With a `BoxBoundedMetric` the points live in a forest of static k-d trees of strictly
+/// decreasing sizes plus a small buffer of the newest points (the logarithmic method): an
+/// insert appends to the buffer; a full buffer is merged with every tree not larger than the
+/// points gathered so far and rebuilt as one tree, so that each point is rebuilt at most
+/// log2(n / buffer_size) times. Trees are built by `nth_element` at the median of the node's
+/// widest axis, where the width is measured by the metric itself (so ignored coordinates are
+/// never split and weights count); every node keeps the tight box of its points, and a query
+/// visits the boxes nearest first, pruning a box whose `box_distance_bound` exceeds the best
+/// distance found.
+/// Without a box bound, `if constexpr` turns the index into a linear scan (every point stays
+/// in the buffer), the same as `BruteForceIndex`.
+///
+/// Complexity (n points, d coordinates): `build` O(n log n); `insert` O(log^2 n) amortised;
+/// `nearest` sub-linear for well-spread data (about O(log^2 n) leaf visits in low dimension),
+/// O(n) in the worst case (e.g. all points at the same distance). Memory O(n), kept across
+/// `clear()` so that the per-iteration rebuild reuses it.
+/// Ties: among points at exactly the same distance the smallest id wins, whatever the order
+/// of insertion, so answers are reproducible and equal to `BruteForceIndex`'s.
+/// Queries allocate nothing and may run concurrently with each other; mutation may not.
+template <SpatialPoint P, SpatialMetric<P> Metric>
+class SpatialIndex {
+ public:
+  /// The stored point type.
+  using Point = P;
+  /// The runtime knobs.
+  using Params = SpatialIndexParams;
+  /// Whether the k-d forest is used (else a linear scan).
+  static constexpr bool uses_tree = BoxBoundedMetric<Metric, P>;
+
+  /// An empty index over `metric`.
+  explicit SpatialIndex(Metric metric = Metric{}, Params params = {})
+      : metric_(std::move(metric)), params_(params) {
+    assert(params_.leaf_size >= 1 && params_.buffer_size >= 1);
+    if constexpr (uses_tree) {
+      trees_.reserve(max_trees);
+      buffer_.reserve(params_.buffer_size);
+    }
+  }
+
+  /// Removes every point; keeps the memory of the buffer and of every tree.
+  void clear() noexcept {
+    buffer_.clear();
+    num_trees_ = 0;
+    size_ = 0;
+  }
+
+  /// Makes room for `n` points (in the largest tree, or the scan buffer without a tree).
+  void reserve(std::size_t n) {
+    if constexpr (uses_tree) {
+      slot(0).entries.reserve(n);
+    } else {
+      buffer_.reserve(n);
+    }
+  }
+
+  /// Adds `point` under `id` (ids need not be unique or dense; `no_neighbor` is reserved).
+  /// O(log^2 n) amortised.
+  void insert(const P& point, std::uint32_t id) {
+    assert(id != no_neighbor);
+    buffer_.push_back({point, id});
+    ++size_;
+    if constexpr (uses_tree) {
+      if (buffer_.size() >= params_.buffer_size) flush_buffer();
+    }
+  }
+
+  /// Replaces the contents by `items`, a range of `(point, id)` pairs (anything that a
+  /// structured binding splits in two, e.g. `std::pair<P, std::uint32_t>`), as one k-d tree.
+  /// O(n log n).
+  template <class Range>
+  void build(const Range& items) {
+    clear();
+    if constexpr (uses_tree) {
+      auto& entries = slot(0).entries;
+      entries.clear();
+      for (const auto& [point, id] : items) {
+        assert(id != no_neighbor);
+        entries.push_back({point, static_cast<std::uint32_t>(id)});
+      }
+      size_ = entries.size();
+      if (size_ < params_.buffer_size) {
+        buffer_.assign(entries.begin(), entries.end());
+      } else {
+        build_tree(trees_[0]);
+        num_trees_ = 1;
+      }
+    } else {
+      for (const auto& [point, id] : items) insert(point, static_cast<std::uint32_t>(id));
+    }
+  }
+
+  /// The id of the point nearest to `q` (smallest id among ties). Precondition: `!empty()`.
+  [[nodiscard]] std::uint32_t nearest(const P& q) const {
+    assert(!empty());
+    return nearest_neighbor(q).id;
+  }
+
+  /// The nearest point's id and distance; `{no_neighbor, inf}` when empty.
+  [[nodiscard]] Neighbor nearest_neighbor(const P& q) const {
+    return nearest_neighbor_if(q, detail::AcceptAll{});
+  }
+
+  /// The nearest point whose id satisfies `accept(id)` (called only on candidates that would
+  /// improve the answer); `{no_neighbor, inf}` if none does. A filter that rejects many points
+  /// degrades the search towards a scan.
+  template <class Filter>
+  [[nodiscard]] Neighbor nearest_neighbor_if(const P& q, Filter&& accept) const {
+    Neighbor best;
+    scan(buffer_.data(), buffer_.data() + buffer_.size(), q, best, accept);
+    if constexpr (uses_tree) {
+      // Visit the trees nearest root box first: a close answer early prunes the others.
+      std::pair<double, std::uint32_t> order[max_trees];
+      for (std::uint32_t t = 0; t < num_trees_; ++t) {
+        order[t] = {bound(q, trees_[t].boxes[0]), t};
+      }
+      std::sort(order, order + num_trees_);
+      for (std::uint32_t i = 0; i < num_trees_; ++i) {
+        if (!(order[i].first <= best.distance)) break;
+        const Tree& tree = trees_[order[i].second];
+        search(tree, 0, 0, static_cast<std::uint32_t>(tree.entries.size()), q, best, accept);
+      }
+    }
+    return best;
+  }
+
+  /// The number of stored points.
+  [[nodiscard]] std::size_t size() const noexcept { return size_; }
+  /// Whether no point is stored.
+  [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
+  /// The metric.
+  [[nodiscard]] const Metric& metric() const noexcept { return metric_; }
+  /// The runtime knobs.
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+  /// The number of k-d trees in the forest (0 without a box bound), O(log n).
+  [[nodiscard]] std::size_t num_trees() const noexcept { return num_trees_; }
+
+ private:
+  using Entry = detail::SpatialEntry<P>;
+  struct Box {
+    P lo;
+    P hi;
+  };
+  /// A static k-d tree over `entries` (permuted into k-d order). Node `i` covers a range
+  /// `[b, e)`; if `e - b > leaf_size` its children `2i+1` and `2i+2` cover `[b, m)` and
+  /// `[m, e)` with `m = b + (e - b) / 2`; `boxes[i]` is the tight box of the range.
+  struct Tree {
+    std::vector<Entry> entries;
+    std::vector<Box> boxes;
+  };
+  /// A tree is never followed by more than about twice its size, so the live trees number at
+  /// most about 2 log2(n / buffer_size); `flush_buffer` enforces the cap regardless.
+  static constexpr std::uint32_t max_trees = 96;
+
+  /// The `t`-th tree slot, created on first use; slots keep their memory across `clear()`.
+  Tree& slot(std::uint32_t t) {
+    while (trees_.size() <= t) trees_.emplace_back();
+    return trees_[t];
+  }
+
+  /// Merges the buffer with the trailing (smallest) trees while they are not larger than the
+  /// points gathered so far, into the slot of the largest tree merged. A point's tree at least
+  /// doubles each time the point is rebuilt, hence the O(log^2 n) amortised insert.
+  void flush_buffer() {
+    std::size_t gathered = buffer_.size();
+    std::uint32_t first = num_trees_;
+    while (first > 0 && (trees_[first - 1].entries.size() <= gathered || first >= max_trees)) {
+      --first;
+      gathered += trees_[first].entries.size();
+    }
+    Tree& target = slot(first);
+    if (first == num_trees_) target.entries.clear();
+    for (std::uint32_t t = first + 1; t < num_trees_; ++t) {
+      target.entries.insert(target.entries.end(), trees_[t].entries.begin(),
+                            trees_[t].entries.end());
+    }
+    target.entries.insert(target.entries.end(), buffer_.begin(), buffer_.end());
+    buffer_.clear();
+    num_trees_ = first + 1;
+    build_tree(target);
+  }
+
+  void build_tree(Tree& tree) {
+    const auto n = static_cast<std::uint32_t>(tree.entries.size());
+    // The deepest path follows the larger (right) halves: ceil(n / 2^depth) <= leaf_size.
+    std::uint32_t depth = 0;
+    for (std::uint32_t c = n; c > params_.leaf_size; c = (c + 1) / 2) ++depth;
+    tree.boxes.resize((std::size_t{2} << depth) - 1);
+    build_node(tree, 0, 0, n);
+  }
+
+  void build_node(Tree& tree, std::size_t node, std::uint32_t b, std::uint32_t e) {
+    Box& box = tree.boxes[node];
+    const Entry* first = tree.entries.data() + b;
+    box.lo = first->point;
+    box.hi = first->point;
+    for (const Entry* it = first + 1; it != tree.entries.data() + e; ++it) {
+      for (int k = 0; k < dim; ++k) {
+        const double x = it->point[k];
+        box.lo[k] = std::min<double>(box.lo[k], x);
+        box.hi[k] = std::max<double>(box.hi[k], x);
+      }
+    }
+    if (e - b <= params_.leaf_size) return;
+    const int axis = widest_axis(box);
+    const std::uint32_t m = b + (e - b) / 2;
+    std::nth_element(
+        tree.entries.begin() + b, tree.entries.begin() + m, tree.entries.begin() + e,
+        [axis](const Entry& x, const Entry& y) { return x.point[axis] < y.point[axis]; });
+    build_node(tree, 2 * node + 1, b, m);
+    build_node(tree, 2 * node + 2, m, e);
+  }
+
+  /// The axis along which the metric sees the box widest: the bound from the low corner to
+  /// the corner moved half-way along the axis (half-way, so that a full turn of an angle does
+  /// not measure 0). Ignored coordinates measure 0 and are never chosen unless all are 0.
+  int widest_axis(const Box& box) const {
+    int axis = 0;
+    double widest = -1.0;
+    for (int k = 0; k < dim; ++k) {
+      if (!(box.hi[k] > box.lo[k])) continue;
+      P mid = box.lo;
+      mid[k] = 0.5 * (box.lo[k] + box.hi[k]);
+      const double w = metric_.box_distance_bound(box.lo, mid, mid);
+      if (w > widest) {
+        widest = w;
+        axis = k;
+      }
+    }
+    return axis;
+  }
+
+  double bound(const P& q, const Box& box) const {
+    return metric_.box_distance_bound(q, box.lo, box.hi);
+  }
+
+  template <class Filter>
+  void scan(const Entry* first, const Entry* last, const P& q, Neighbor& best,
+            Filter& accept) const {
+    for (; first != last; ++first) {
+      const double d = metric_.distance(q, first->point);
+      if (detail::better(d, first->id, best) && accept(first->id)) best = {first->id, d};
+    }
+  }
+
+  /// Branch and bound: visit the nearer child box first; visit a box only if its bound does
+  /// not exceed the best distance (equal bounds are visited, for the smallest-id tie rule).
+  template <class Filter>
+  void search(const Tree& tree, std::size_t node, std::uint32_t b, std::uint32_t e, const P& q,
+              Neighbor& best, Filter& accept) const {
+    if (e - b <= params_.leaf_size) {
+      scan(tree.entries.data() + b, tree.entries.data() + e, q, best, accept);
+      return;
+    }
+    const std::uint32_t m = b + (e - b) / 2;
+    const std::size_t left = 2 * node + 1;
+    const std::size_t right = left + 1;
+    const double bl = bound(q, tree.boxes[left]);
+    const double br = bound(q, tree.boxes[right]);
+    if (bl <= br) {
+      if (bl <= best.distance) search(tree, left, b, m, q, best, accept);
+      if (br <= best.distance) search(tree, right, m, e, q, best, accept);
+    } else {
+      if (br <= best.distance) search(tree, right, m, e, q, best, accept);
+      if (bl <= best.distance) search(tree, left, b, m, q, best, accept);
+    }
+  }
+
+  static constexpr int dim = P::SizeAtCompileTime;
+
+  Metric metric_;
+  Params params_;
+  /// The newest points (fewer than `buffer_size` with a tree; all of them without).
+  std::vector<Entry> buffer_;
+  /// Tree slots; the first `num_trees_` are live, in strictly decreasing size.
+  std::vector<Tree> trees_;
+  std::uint32_t num_trees_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace sabpi
