@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// Multi-terminal decision diagrams over the bits of a letter: the symbolic transition function
+/// of an `ExplicitDfa`. A node tests one bit; a leaf holds a value (a state). With a fixed
+/// variable order (bit 0 first) and the unique table, equal functions get equal references,
+/// which is what minimisation compares.
+
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include <sabpi/concepts/concepts.hpp>
+
+namespace sabpi::detail {
+
+/// A reference to a node (high bit clear) or a leaf (high bit set, the value in the low bits).
+using DdRef = std::uint32_t;
+inline constexpr DdRef dd_leaf_bit = 0x80000000u;
+
+constexpr bool dd_is_leaf(DdRef r) noexcept {
+  return (r & dd_leaf_bit) != 0;
+}
+constexpr DdRef dd_leaf(std::uint32_t value) noexcept {
+  return value | dd_leaf_bit;
+}
+constexpr std::uint32_t dd_value(DdRef r) noexcept {
+  return r & ~dd_leaf_bit;
+}
+
+struct DdNode {
+  std::uint32_t var;  // the letter bit tested
+  DdRef lo;           // bit clear
+  DdRef hi;           // bit set
+};
+
+/// A hash-consed store of decision-diagram nodes. Invariant: every node's children test
+/// strictly larger bits (or are leaves), and no node has `lo == hi`.
+class DdTable {
+ public:
+  DdRef make(std::uint32_t var, DdRef lo, DdRef hi) {
+    if (lo == hi) return lo;
+    const Key key{var, lo, hi};
+    auto [it, inserted] = unique_.try_emplace(key, static_cast<DdRef>(nodes_.size()));
+    if (inserted) nodes_.push_back(DdNode{var, lo, hi});
+    return it->second;
+  }
+
+  const DdNode& node(DdRef r) const noexcept { return nodes_[r]; }
+  std::size_t size() const noexcept { return nodes_.size(); }
+  const std::vector<DdNode>& nodes() const noexcept { return nodes_; }
+
+  /// The leaf value that `letter` reaches from `r`.
+  std::uint32_t eval(DdRef r, Letter letter) const noexcept {
+    while (!dd_is_leaf(r)) {
+      const DdNode& n = nodes_[r];
+      r = ((letter >> n.var) & 1u) != 0 ? n.hi : n.lo;
+    }
+    return dd_value(r);
+  }
+
+  void clear() {
+    nodes_.clear();
+    unique_.clear();
+  }
+
+ private:
+  struct Key {
+    std::uint32_t var;
+    DdRef lo;
+    DdRef hi;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept {
+      std::uint64_t h = (std::uint64_t{k.lo} << 32 | k.hi) * 0x9E3779B97F4A7C15ull;
+      h ^= (h >> 29) + k.var * 0xBF58476D1CE4E5B9ull;
+      return static_cast<std::size_t>(h ^ (h >> 32));
+    }
+  };
+
+  std::vector<DdNode> nodes_;
+  std::unordered_map<Key, DdRef, KeyHash> unique_;
+};
+
+}  // namespace sabpi::detail
