@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// The pattern families of the LTLf benchmarks and tests, as formulas in the standard syntax
+/// over atoms p1, p2, ... (and q1, q2, ...).
+
+#include <cstddef>
+#include <string>
+
+namespace sabpi::ltlf::patterns {
+
+/// `F(p1 & F(p2 & ... F pn))`: p1, ..., pn in order; minimal DFA n + 1 states.
+inline std::string sequence(std::size_t n) {
+  std::string s = "F p" + std::to_string(n);
+  for (std::size_t i = n - 1; i >= 1; --i) s = "F(p" + std::to_string(i) + " & " + s + ")";
+  return s;
+}
+
+/// `F p1 & ... & F pn`: every pi at some time; 2^n states.
+inline std::string eventually_conjunction(std::size_t n) {
+  std::string s;
+  for (std::size_t i = 1; i <= n; ++i) s += (i > 1 ? " & F p" : "F p") + std::to_string(i);
+  return s;
+}
+
+/// `G(p1 -> F q1) & ... & G(pn -> F qn)`: every request answered.
+inline std::string response_conjunction(std::size_t n) {
+  std::string s;
+  for (std::size_t i = 1; i <= n; ++i) {
+    s += (i > 1 ? " & " : "") + std::string("G(p") + std::to_string(i) + " -> F q" +
+         std::to_string(i) + ")";
+  }
+  return s;
+}
+
+/// `p1 OP (p2 OP (... OP pn))` for OP one of "U", "R", "W".
+inline std::string binary_chain(std::size_t n, const std::string& op) {
+  std::string s = "p" + std::to_string(n);
+  for (std::size_t i = n - 1; i >= 1; --i) {
+    s = "p" + std::to_string(i) + " " + op + " " + (i + 1 < n ? "(" + s + ")" : s);
+  }
+  return s;
+}
+
+/// `X(p1 & WX(p2 & X(p3 & ... pn)))`: strong (odd depth) and weak (even depth) next
+/// alternating, n deep.
+inline std::string next_chain(std::size_t n) {
+  auto op = [](std::size_t i) { return std::string(i % 2 == 1 ? "X" : "WX"); };
+  std::string s = op(n) + " p" + std::to_string(n);
+  for (std::size_t i = n - 1; i >= 1; --i) {
+    s = op(i) + "(p" + std::to_string(i) + " & " + s + ")";
+  }
+  return s;
+}
+
+}  // namespace sabpi::ltlf::patterns
