@@ -6,6 +6,9 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
+
+#include "sabpi/random/rng.hpp"
 
 namespace sabpi {
 
@@ -64,6 +67,90 @@ concept Dynamics = requires(const D& d, const typename D::State& x, const typena
 template <class D>
 concept IndexableDynamics = Dynamics<D> && requires(const D& d, const typename D::State& x) {
   { d.box_distance_bound(x, x, x) } -> std::convertible_to<double>;
+};
+
+/// \brief Random states, controls and durations for the Explore step.
+///
+/// Must provide: `sample_state(rng)` (the RRT bias target), `sample_control(rng)` (in the
+/// control box), `sample_duration(rng, t_max)` (in (0, t_max]).
+/// The compiler cannot check: that samples depend only on `rng` (determinism per seed), and
+/// that they cover the spaces (asymptotic optimality needs positive density everywhere).
+/// Satisfied by: `UniformSampler<D>`.
+template <class S, class D>
+concept Sampler = Dynamics<D> && requires(S& s, Rng& rng, double t_max) {
+  { s.sample_state(rng) } -> std::convertible_to<typename D::State>;
+  { s.sample_control(rng) } -> std::convertible_to<typename D::Control>;
+  { s.sample_duration(rng, t_max) } -> std::convertible_to<double>;
+};
+
+/// \brief The node-selection half of the Explore step (RRT-style, EST-style, ...).
+///
+/// Must provide: construction from the dynamics, `clear()` (a new subtree is selected),
+/// `add(id, x, mode)` (a node of the subtree that can still improve, at state x, in the
+/// discrete mode `mode`: its belief id), `size()`, and
+/// `select(rng, sampler)` (precondition: size() > 0) returning the node to expand.
+/// The compiler cannot check: that `select` returns an id that was added since `clear()`,
+/// and that it depends only on its inputs and `rng`.
+/// Satisfied by: `RrtExpander<D>`, `EstExpander<D>`.
+template <class E, class D, class S>
+concept Expander = Dynamics<D> && std::constructible_from<E, const D&> &&
+    requires(E& e, const typename D::State& x, std::uint32_t id, Rng& rng, S& s) {
+  e.clear();
+  e.add(id, x, id);
+  { e.size() } -> std::convertible_to<std::size_t>;
+  { e.select(rng, s) } -> std::convertible_to<std::uint32_t>;
+};
+
+/// A belief over (automaton state, environment state) with memory bits, interned by a
+/// `BeliefModel`: equal beliefs share one id, so a flow step copies nothing.
+using BeliefId = std::uint32_t;
+/// A set of regions (labeled or observation regions), bit i for region i.
+using RegionMask = std::uint64_t;
+
+/// One outcome of the observations taken at a guard: `code` identifies it during execution.
+struct ObservationOutcome {
+  std::uint32_t code;
+  double probability;
+  BeliefId belief;
+};
+
+/// \brief The partially observable semantics: labels, observations and the belief over the
+/// joint (automaton state, environment state) (DESIGN §2).
+///
+/// Must provide, for its `State`:
+/// - `occupancy(x)`: the labeled regions containing x (a change is a letter guard);
+/// - `pending_observations(x, b)`: observation regions containing x whose memory bit is 0;
+/// - `initial_belief(x0)`, `after_letter(b, occupancy)` (the DFA jump for each environment
+///   state), `after_observations(b, regions, out)` (the Bayes update, one outcome per
+///   observation result with non-zero probability, appended to `out`);
+/// - `accepted_mass(b)`, `trapped_mass(b)`;
+/// - for execution in a true environment `e`: `num_environments()`, `sample_environment(rng)`,
+///   `unvisited_observations(x, memory)` (as `pending_observations` for given memory bits),
+///   `initial_automaton_state(x0, e)`, `automaton_step(q, occupancy, e)` (accepting states
+///   absorb), `sample_observations(regions, e, rng)` (the same outcome codes as
+///   `after_observations`), `is_accepting(q)`.
+/// The compiler cannot check: that probabilities of the outcomes sum to 1, that the outcome
+/// codes agree between planning and execution, that equal beliefs get equal ids.
+/// Satisfied by: `PoHmm`.
+template <class M>
+concept BeliefModel = requires(M& m, const M& cm, const typename M::State& x, BeliefId b,
+                               RegionMask regions, std::vector<ObservationOutcome>& out,
+                               std::size_t e, AutomatonState q, Rng& rng) {
+  typename M::State;
+  { cm.occupancy(x) } -> std::same_as<RegionMask>;
+  { cm.pending_observations(x, b) } -> std::same_as<RegionMask>;
+  { m.initial_belief(x) } -> std::same_as<BeliefId>;
+  { m.after_letter(b, regions) } -> std::same_as<BeliefId>;
+  m.after_observations(b, regions, out);
+  { cm.accepted_mass(b) } -> std::convertible_to<double>;
+  { cm.trapped_mass(b) } -> std::convertible_to<double>;
+  { cm.num_environments() } -> std::convertible_to<std::size_t>;
+  { cm.sample_environment(rng) } -> std::convertible_to<std::size_t>;
+  { cm.initial_automaton_state(x, e) } -> std::convertible_to<AutomatonState>;
+  { cm.automaton_step(q, regions, e) } -> std::convertible_to<AutomatonState>;
+  { cm.unvisited_observations(x, regions) } -> std::same_as<RegionMask>;
+  { cm.sample_observations(regions, e, rng) } -> std::convertible_to<std::uint32_t>;
+  { cm.is_accepting(q) } -> std::convertible_to<bool>;
 };
 
 }  // namespace sabpi

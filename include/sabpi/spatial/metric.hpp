@@ -9,6 +9,7 @@
 #include <concepts>
 #include <cstddef>
 #include <numbers>
+#include "sabpi/geometry/angles.hpp"
 
 namespace sabpi {
 
@@ -60,12 +61,6 @@ concept BoxBoundedMetric = SpatialMetric<M, P> &&
 /// end. Never larger than `|q - p|` for `p` in the interval, also in floating point.
 [[nodiscard]] inline double interval_gap(double q, double lo, double hi) noexcept {
   return std::max({lo - q, q - hi, 0.0});
-}
-
-/// The distance between two angles on the circle, in `[0, pi]`; both in `[-pi, pi]`.
-[[nodiscard]] inline double angle_distance(double a, double b) noexcept {
-  const double d = std::abs(a - b);
-  return d > std::numbers::pi ? 2.0 * std::numbers::pi - d : d;
 }
 
 /// The circular gap between angle `q` and the arc `[lo, hi]` (all three in `[-pi, pi]`,

@@ -1,0 +1,359 @@
+#pragma once
+/// \file
+/// The persistent-observation HMM of the paper (Def. 1) joined with the task automaton: the
+/// PO-SHS's discrete part. Beliefs over the joint (q, e) are interned: each distinct belief
+/// is stored once and nodes refer to it by id.
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "sabpi/belief/environment.hpp"
+#include "sabpi/belief/propositions.hpp"
+#include "sabpi/concepts/concepts.hpp"
+#include "sabpi/core/validation.hpp"
+#include "sabpi/geometry/region.hpp"
+#include "sabpi/random/rng.hpp"
+
+namespace sabpi {
+
+/// One support point of a belief: environment state e, its automaton state q(e), P(e).
+/// Given the trajectory, q is a function of e (the automaton is deterministic), so the joint
+/// belief over (q, e) needs one entry per environment state in the support.
+struct BeliefEntry {
+  std::uint32_t env;
+  AutomatonState q;
+  double p;
+};
+
+/// A read-only view of one interned belief.
+struct BeliefView {
+  std::uint64_t memory;  ///< bit k set iff observation region k has been visited
+  std::span<const BeliefEntry> entries;
+  double accepted;  ///< mass on accepting automaton states
+  double trapped;   ///< mass on trap states
+};
+
+/// A named region with its label per environment state.
+template <class R>
+struct LabeledRegion {
+  std::string name;
+  R region;
+};
+
+/// A named observation region with its model Z(o | e).
+template <class R>
+struct ObservationRegion {
+  std::string name;
+  R region;
+  ObservationModel model;
+};
+
+/// \brief PO-HMM x DFA: labels L(r, e), observation regions with Z_k(o | e), memory bits,
+/// the DFA jump and the Bayes update on the joint (q, e) belief (DESIGN §2). Models
+/// `BeliefModel`.
+///
+/// Accepting automaton states absorb: once the trace satisfies the task for some e, that
+/// mass is success for good (as in the paper). Not thread-safe: planning interns beliefs.
+template <class StateT, Automaton A, class R = Region>
+class PoHmm {
+ public:
+  using State = StateT;
+  using Automaton = A;
+  using RegionType = R;
+
+  PoHmm(A automaton, Environment environment, Propositions propositions)
+      : automaton_(std::move(automaton)),
+        environment_(std::move(environment)),
+        propositions_(std::move(propositions)) {}
+
+  /// A region whose label is the same in every environment state.
+  std::size_t add_labeled_region(std::string name, R region,
+                                 const std::vector<std::string>& label) {
+    const Letter letter = propositions_.letter(label);
+    return add_labeled_region(std::move(name), std::move(region),
+                              [letter](std::size_t) { return letter; });
+  }
+
+  /// A region whose label depends on the hidden state: `label_of(e)` is its letter bits.
+  std::size_t add_labeled_region(std::string name, R region,
+                                 const std::function<Letter(std::size_t)>& label_of) {
+    check_region(region, "labeled region '" + name + "'");
+    detail::require(labeled_.size() < 64, "labeled regions", labeled_.size() + 1, "at most 64");
+    for (std::size_t e = 0; e < environment_.size(); ++e) labels_.push_back(label_of(e));
+    labeled_.push_back({std::move(name), std::move(region)});
+    return labeled_.size() - 1;
+  }
+
+  /// The letter bits of the named propositions (for label functions).
+  Letter letter_of(const std::vector<std::string>& propositions) const {
+    return propositions_.letter(propositions);
+  }
+
+  std::size_t add_observation_region(std::string name, R region, ObservationModel model) {
+    check_region(region, "observation region '" + name + "'");
+    model.validate(environment_.size(), "observation region '" + name + "'");
+    detail::require(observation_.size() < 64, "observation regions", observation_.size() + 1,
+                    "at most 64");
+    observation_.push_back({std::move(name), std::move(region), std::move(model)});
+    return observation_.size() - 1;
+  }
+
+  // ---- BeliefModel ------------------------------------------------------------------------
+
+  RegionMask occupancy(const State& x) const {
+    RegionMask m = 0;
+    for (std::size_t r = 0; r < labeled_.size(); ++r)
+      if (labeled_[r].region.contains(x)) m |= RegionMask{1} << r;
+    return m;
+  }
+
+  RegionMask pending_observations(const State& x, BeliefId b) const {
+    return unvisited_observations(x, records_[b].memory);
+  }
+
+  /// Observation regions containing x whose bit in `visited` is 0.
+  RegionMask unvisited_observations(const State& x, std::uint64_t visited) const {
+    RegionMask m = 0;
+    for (std::size_t k = 0; k < observation_.size(); ++k)
+      if (!((visited >> k) & 1U) && observation_[k].region.contains(x)) m |= RegionMask{1} << k;
+    return m;
+  }
+
+  /// The start belief: prior over e, memory 0, q = delta(q0, letter(x0, e)).
+  BeliefId initial_belief(const State& x0) {
+    scratch_.clear();
+    for (std::size_t e = 0; e < environment_.size(); ++e)
+      if (environment_.prior(e) > 0)
+        scratch_.push_back(
+            {static_cast<std::uint32_t>(e), initial_automaton_state(x0, e), environment_.prior(e)});
+    return intern(0);
+  }
+
+  /// The DFA jump at a letter guard: every q(e) steps on the letter of `occupancy` under e.
+  BeliefId after_letter(BeliefId b, RegionMask occupancy) {
+    const Record rec = records_[b];
+    scratch_.clear();
+    for (std::size_t i = 0; i < rec.count; ++i) {
+      BeliefEntry entry = arena_[rec.offset + i];
+      entry.q = automaton_step(entry.q, occupancy, entry.env);
+      scratch_.push_back(entry);
+    }
+    return intern(rec.memory);
+  }
+
+  /// The observations of every region in `regions` (lowest index first): one outcome per
+  /// joint result with P > 0, with the Bayes-updated belief and the memory bits set.
+  void after_observations(BeliefId b, RegionMask regions, std::vector<ObservationOutcome>& out) {
+    out.clear();
+    out.push_back({0, 1.0, b});
+    std::uint32_t radix = 1;
+    for (RegionMask rest = regions; rest; rest &= rest - 1) {
+      const auto k = static_cast<std::size_t>(std::countr_zero(rest));
+      const ObservationModel& z = observation_[k].model;
+      staged_.clear();
+      for (const ObservationOutcome& prev : out) {
+        for (std::size_t o = 0; o < z.num_outcomes(); ++o) {
+          const Record rec = records_[prev.belief];
+          scratch_.clear();
+          double p_o = 0;
+          for (std::size_t i = 0; i < rec.count; ++i) {
+            BeliefEntry entry = arena_[rec.offset + i];
+            entry.p *= z(o, entry.env, environment_.size());
+            if (entry.p > 0) {
+              p_o += entry.p;
+              scratch_.push_back(entry);
+            }
+          }
+          if (p_o <= 0) continue;
+          for (auto& entry : scratch_) entry.p /= p_o;
+          const BeliefId next = intern(rec.memory | (std::uint64_t{1} << k));
+          staged_.push_back(
+              {prev.code + static_cast<std::uint32_t>(o) * radix, prev.probability * p_o, next});
+        }
+      }
+      radix *= static_cast<std::uint32_t>(z.num_outcomes());
+      out.swap(staged_);
+    }
+  }
+
+  double accepted_mass(BeliefId b) const { return records_[b].accepted; }
+  double trapped_mass(BeliefId b) const { return records_[b].trapped; }
+
+  // ---- execution in a true environment ----------------------------------------------------
+
+  std::size_t num_environments() const { return environment_.size(); }
+
+  std::size_t sample_environment(Rng& rng) const {
+    double u = rng.uniform01(), acc = 0;
+    for (std::size_t e = 0; e < environment_.size(); ++e) {
+      acc += environment_.prior(e);
+      if (u < acc) return e;
+    }
+    for (std::size_t e = environment_.size(); e-- > 0;)
+      if (environment_.prior(e) > 0) return e;
+    return 0;
+  }
+
+  AutomatonState initial_automaton_state(const State& x0, std::size_t e) const {
+    return automaton_.next(automaton_.initial(), letter(occupancy(x0), e));
+  }
+
+  AutomatonState automaton_step(AutomatonState q, RegionMask occupancy, std::size_t e) const {
+    return automaton_.is_accepting(q) ? q : automaton_.next(q, letter(occupancy, e));
+  }
+
+  std::uint32_t sample_observations(RegionMask regions, std::size_t e, Rng& rng) const {
+    std::uint32_t code = 0, radix = 1;
+    for (RegionMask rest = regions; rest; rest &= rest - 1) {
+      const auto k = static_cast<std::size_t>(std::countr_zero(rest));
+      const ObservationModel& z = observation_[k].model;
+      double u = rng.uniform01(), acc = 0;
+      std::size_t o = 0, last_possible = 0;
+      for (; o < z.num_outcomes(); ++o) {
+        const double p = z(o, e, environment_.size());
+        if (p > 0) last_possible = o;
+        acc += p;
+        if (u < acc && p > 0) break;
+      }
+      if (o == z.num_outcomes()) o = last_possible;  // u landed in the rounding gap
+      code += static_cast<std::uint32_t>(o) * radix;
+      radix *= static_cast<std::uint32_t>(z.num_outcomes());
+    }
+    return code;
+  }
+
+  bool is_accepting(AutomatonState q) const { return automaton_.is_accepting(q); }
+
+  // ---- inspection -------------------------------------------------------------------------
+
+  /// The letter of a set of occupied labeled regions under environment state e.
+  Letter letter(RegionMask occupancy, std::size_t e) const {
+    Letter l = 0;
+    const std::size_t n = environment_.size();
+    for (RegionMask rest = occupancy; rest; rest &= rest - 1)
+      l |= labels_[static_cast<std::size_t>(std::countr_zero(rest)) * n + e];
+    return l;
+  }
+
+  BeliefView belief(BeliefId b) const {
+    const Record& rec = records_[b];
+    return {rec.memory, {arena_.data() + rec.offset, rec.count}, rec.accepted, rec.trapped};
+  }
+
+  /// P(e) under belief b (0 outside its support).
+  double probability(BeliefId b, std::size_t e) const {
+    for (const auto& entry : belief(b).entries)
+      if (entry.env == e) return entry.p;
+    return 0;
+  }
+
+  std::size_t num_beliefs() const { return records_.size(); }
+  std::size_t memory_bytes() const {
+    return records_.capacity() * sizeof(Record) + arena_.capacity() * sizeof(BeliefEntry) +
+           index_.size() * (sizeof(std::uint64_t) + sizeof(BeliefId) + 2 * sizeof(void*));
+  }
+
+  /// Forgets every interned belief (ids become invalid): a new solve starts from here.
+  void clear_beliefs() {
+    records_.clear();
+    arena_.clear();
+    index_.clear();
+    next_same_hash_.clear();
+  }
+
+  const A& automaton() const { return automaton_; }
+  const Environment& environment() const { return environment_; }
+  const Propositions& propositions() const { return propositions_; }
+  const std::vector<LabeledRegion<R>>& labeled_regions() const { return labeled_; }
+  const std::vector<ObservationRegion<R>>& observation_regions() const { return observation_; }
+  Letter label(std::size_t region, std::size_t e) const {
+    return labels_[region * environment_.size() + e];
+  }
+
+ private:
+  struct Record {
+    std::uint64_t memory;
+    std::size_t offset;
+    std::uint32_t count;
+    double accepted;
+    double trapped;
+  };
+
+  void check_region(const R& region, const std::string& what) const {
+    if constexpr (requires { region.max_axis(); } && State::RowsAtCompileTime > 0) {
+      detail::require(region.max_axis() < State::RowsAtCompileTime, what + ".axes",
+                      region.max_axis(),
+                      "exceeds the state dimension " + std::to_string(State::RowsAtCompileTime));
+    }
+  }
+
+  static std::uint64_t hash_of(std::uint64_t memory, std::span<const BeliefEntry> entries) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ memory;
+    for (const auto& entry : entries) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &entry.p, sizeof bits);
+      for (std::uint64_t v : {std::uint64_t{entry.env} << 32 | entry.q, bits}) {
+        h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+        h *= 0xff51afd7ed558ccdULL;
+      }
+    }
+    return h;
+  }
+
+  /// Stores scratch_ with `memory` unless an identical belief exists; returns its id.
+  BeliefId intern(std::uint64_t memory) {
+    const std::uint64_t h = hash_of(memory, scratch_);
+    const auto found = index_.find(h);
+    if (found != index_.end()) {
+      for (BeliefId id = found->second; id != none_; id = next_same_hash_[id]) {
+        const Record& rec = records_[id];
+        if (rec.memory != memory || rec.count != scratch_.size()) continue;
+        bool same = true;
+        for (std::size_t i = 0; i < rec.count && same; ++i) {
+          const BeliefEntry& a = arena_[rec.offset + i];
+          same = a.env == scratch_[i].env && a.q == scratch_[i].q && a.p == scratch_[i].p;
+        }
+        if (same) return id;
+      }
+    }
+    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0};
+    for (const auto& entry : scratch_) {
+      if (automaton_.is_accepting(entry.q))
+        rec.accepted += entry.p;
+      else if (automaton_.is_trap(entry.q))
+        rec.trapped += entry.p;
+    }
+    arena_.insert(arena_.end(), scratch_.begin(), scratch_.end());
+    const auto id = static_cast<BeliefId>(records_.size());
+    records_.push_back(rec);
+    next_same_hash_.push_back(found != index_.end() ? found->second : none_);
+    index_[h] = id;
+    return id;
+  }
+
+  static constexpr BeliefId none_ = ~BeliefId{0};
+
+  A automaton_;
+  Environment environment_;
+  Propositions propositions_;
+  std::vector<LabeledRegion<R>> labeled_;
+  std::vector<Letter> labels_;  ///< labels_[r * |E| + e] = L(r, e)
+  std::vector<ObservationRegion<R>> observation_;
+
+  std::vector<Record> records_;
+  std::vector<BeliefEntry> arena_;
+  std::unordered_map<std::uint64_t, BeliefId> index_;
+  std::vector<BeliefId> next_same_hash_;
+  std::vector<BeliefEntry> scratch_;
+  std::vector<ObservationOutcome> staged_;
+};
+
+}  // namespace sabpi

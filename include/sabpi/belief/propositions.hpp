@@ -1,0 +1,67 @@
+#pragma once
+/// \file
+/// Binds a problem's proposition names to the bits of its automaton's letters.
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sabpi/concepts/concepts.hpp"
+#include "sabpi/core/validation.hpp"
+
+namespace sabpi {
+
+/// \brief The problem's propositions and the letter bit of each.
+///
+/// For an automaton with named atoms (`atoms()`, e.g. an `ExplicitDfa` from a formula) the
+/// bit of proposition p is the bit of the atom named p, or 0 when the task does not mention
+/// p; an atom the problem does not declare is an error naming it. For an automaton without
+/// names, proposition i is bit i.
+class Propositions {
+ public:
+  Propositions() = default;
+
+  template <Automaton A>
+  Propositions(const A& automaton, std::vector<std::string> declared)
+      : names_(std::move(declared)) {
+    bits_.assign(names_.size(), 0);
+    if constexpr (requires { automaton.atoms(); }) {
+      const auto& atoms = automaton.atoms();
+      for (std::size_t k = 0; k < atoms.size(); ++k) {
+        const auto it = std::find(names_.begin(), names_.end(), atoms[k]);
+        if (it == names_.end()) {
+          std::string list;
+          for (const auto& n : names_) list += (list.empty() ? "" : ", ") + n;
+          throw ValidationError("task atom", atoms[k],
+                                "the problem does not declare it (declared: " +
+                                    (list.empty() ? std::string("none") : list) + ")");
+        }
+        bits_[static_cast<std::size_t>(it - names_.begin())] |= Letter{1} << k;
+      }
+    } else {
+      detail::require(names_.size() <= 32, "propositions", names_.size(), "at most 32");
+      for (std::size_t i = 0; i < names_.size(); ++i) bits_[i] = Letter{1} << i;
+    }
+  }
+
+  /// The letter in which exactly the named propositions hold.
+  Letter letter(const std::vector<std::string>& holding) const {
+    Letter out = 0;
+    for (const auto& name : holding) {
+      const auto it = std::find(names_.begin(), names_.end(), name);
+      detail::require(it != names_.end(), "label", name, "is not a declared proposition");
+      out |= bits_[static_cast<std::size_t>(it - names_.begin())];
+    }
+    return out;
+  }
+
+  const std::vector<std::string>& names() const { return names_; }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<Letter> bits_;
+};
+
+}  // namespace sabpi

@@ -1,0 +1,83 @@
+#pragma once
+/// \file
+/// An independent check of a policy's reported value: Monte-Carlo execution in sampled true
+/// environments, re-integrating the controls from the start state.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "sabpi/concepts/concepts.hpp"
+#include "sabpi/policy/policy.hpp"
+#include "sabpi/random/rng.hpp"
+
+namespace sabpi {
+
+struct MonteCarloResult {
+  std::size_t runs = 0;
+  std::size_t successes = 0;
+  double success_rate = 0;
+  double standard_error = 0;  ///< sqrt(p (1 - p) / runs)
+  /// Runs where execution left the policy (no branch for what was observed, an invalid
+  /// state): counted as failures; non-zero means the policy and the model disagree.
+  std::size_t mismatches = 0;
+};
+
+/// \brief Executes `policy` `runs` times: each run samples the true environment from the
+/// prior, integrates the policy's controls from its start with `dynamics` (never reading a
+/// state stored in the policy), steps the automaton on the true labels, samples each
+/// observation from Z(. | e), and follows the branch the observations select.
+template <Dynamics D, BeliefModel M>
+MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
+                                 const Policy<typename D::State, typename D::Control>& policy,
+                                 std::size_t runs, Rng rng) {
+  using State = typename D::State;
+  MonteCarloResult result;
+  result.runs = runs;
+  for (std::size_t run = 0; run < runs; ++run) {
+    const std::size_t e = model.sample_environment(rng);
+    State x = policy.start();
+    RegionMask occupancy = model.occupancy(x);
+    AutomatonState q = model.initial_automaton_state(x, e);
+    std::uint64_t visited = 0;
+    PolicyExecutor executor(policy);
+    bool broken = false;
+    while (!executor.done() && !broken) {
+      const auto u = executor.control();
+      bool observed = false, guard = false;
+      std::uint32_t outcome = 0;
+      for (std::uint32_t i = 0; i < executor.steps(); ++i) {
+        x = dynamics.step(x, u, policy.dt());
+        if (guard || !x.allFinite() || !dynamics.is_valid(x)) {
+          broken = true;  // planning stops a control at its first guard, so must execution
+          break;
+        }
+        const RegionMask now = model.occupancy(x);
+        if (now != occupancy) {
+          q = model.automaton_step(q, now, e);
+          occupancy = now;
+          guard = true;
+        }
+        const RegionMask fresh = model.unvisited_observations(x, visited);
+        if (fresh != 0) {
+          outcome = model.sample_observations(fresh, e, rng);
+          visited |= fresh;
+          observed = guard = true;
+        }
+      }
+      if (!broken && !executor.advance(observed, outcome)) broken = true;
+    }
+    if (broken)
+      ++result.mismatches;
+    else if (model.is_accepting(q))
+      ++result.successes;
+  }
+  if (runs > 0) {
+    const double p = static_cast<double>(result.successes) / static_cast<double>(runs);
+    result.success_rate = p;
+    result.standard_error = std::sqrt(p * (1 - p) / static_cast<double>(runs));
+  }
+  return result;
+}
+
+}  // namespace sabpi

@@ -1,0 +1,386 @@
+#pragma once
+/// \file
+/// SaBPI: Sampling-based Bandit-guided Policy Iteration (Ho, Sunberg and Lahijanian,
+/// "Sampling-based Task and Kinodynamic Motion Planning under Semantic Uncertainty"),
+/// Algorithms 1-3, on the semantics of DESIGN §2.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include "sabpi/bandit/ucb_st.hpp"
+#include "sabpi/concepts/concepts.hpp"
+#include "sabpi/core/validation.hpp"
+#include "sabpi/expander/rrt_expander.hpp"
+#include "sabpi/policy/policy.hpp"
+#include "sabpi/problem/problem.hpp"
+#include "sabpi/random/rng.hpp"
+#include "sabpi/sampler/uniform_sampler.hpp"
+#include "sabpi/tree/and_or_tree.hpp"
+
+namespace sabpi {
+
+/// The solver's knobs (the paper's defaults: k = 1000, exploration constant e = 0.05).
+struct SolverParams {
+  std::size_t k = 1000;    ///< Explore steps per selected subtree
+  double c = 0.05;         ///< UCB-ST exploration constant (the paper's e)
+  double t_prop = 1.0;     ///< longest duration of one control, seconds
+  double dt = 0.05;        ///< integration step, seconds
+  std::uint64_t seed = 1;  ///< the only source of randomness
+
+  /// Throws ValidationError naming the field.
+  void validate() const {
+    detail::require(k > 0, "params.k", k, "must be at least 1");
+    detail::require(std::isfinite(c) && c >= 0, "params.c", c, "must be finite and >= 0");
+    detail::require(std::isfinite(dt) && dt > 0, "params.dt", dt, "must be > 0");
+    detail::require(std::isfinite(t_prop) && t_prop >= dt, "params.t_prop", t_prop,
+                    "must be >= dt = " + detail::to_text(dt));
+  }
+};
+
+/// When to stop. Every limit is optional; the first one reached stops the solve.
+struct Limits {
+  double seconds = std::numeric_limits<double>::infinity();
+  std::uint64_t iterations = std::numeric_limits<std::uint64_t>::max();
+  /// Stop once the value reaches this (within 1e-9, so 1.0 is reachable in floating point).
+  double target_value = std::numeric_limits<double>::infinity();
+  std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
+  std::size_t max_bytes = std::numeric_limits<std::size_t>::max();
+  std::stop_token stop;  ///< a stop request from another thread
+};
+
+enum class StopReason { target, iterations, time, nodes, memory, stop_request, exhausted };
+
+inline const char* to_string(StopReason r) {
+  switch (r) {
+    case StopReason::target:
+      return "target";
+    case StopReason::iterations:
+      return "iterations";
+    case StopReason::time:
+      return "time";
+    case StopReason::nodes:
+      return "nodes";
+    case StopReason::memory:
+      return "memory";
+    case StopReason::stop_request:
+      return "stop_request";
+    case StopReason::exhausted:
+      return "exhausted";
+  }
+  return "?";
+}
+
+/// What the solver counted.
+struct Statistics {
+  std::uint64_t iterations = 0;
+  std::uint64_t expansions = 0;         ///< Explore steps that added an action
+  std::uint64_t zero_length = 0;        ///< propagations invalid from the first step
+  std::uint64_t non_finite = 0;         ///< propagations discarded for NaN/Inf dynamics
+  std::uint64_t truncated = 0;          ///< propagations stopped early by an invalid state
+  std::uint64_t integration_steps = 0;  ///< calls to the dynamics' step
+  std::size_t nodes = 0;
+  std::size_t actions = 0;
+  std::size_t beliefs = 0;
+  std::size_t bytes = 0;  ///< tree, beliefs and index
+};
+
+/// Reported once per iteration to the progress callback.
+struct Progress {
+  std::uint64_t iteration;
+  std::size_t nodes;
+  double value;
+  double seconds;
+};
+
+struct SolveResult {
+  double value;
+  StopReason reason;
+  double seconds;
+  Statistics statistics;
+};
+
+/// Node and action payloads of the belief tree.
+template <class State>
+struct BeliefNode {
+  State x;
+  RegionMask occupancy;
+  BeliefId belief;
+  std::uint32_t outcome;  ///< observation outcome code; bit 31 set when observed
+};
+
+template <class Control>
+struct ControlAction {
+  Control u;
+  std::uint32_t steps;
+};
+
+inline constexpr std::uint32_t observed_bit = 0x80000000U;
+
+/// \brief The SaBPI solver: UCB-ST picks a policy subtree, k Explore steps grow it by
+/// kinodynamic propagation with guards, exact backups keep every value a sound lower bound.
+///
+/// Anytime: after every iteration `value()` and `policy()` give the best policy so far.
+/// The same problem, params and seed give the same tree, policy and value.
+template <Dynamics D, BeliefModel M, class S = UniformSampler<D>, class E = RrtExpander<D>>
+requires Sampler<S, D> && Expander<E, D, S>
+class SaBPI {
+ public:
+  using State = typename D::State;
+  using Control = typename D::Control;
+  using Tree = AndOrTree<BeliefNode<State>, ControlAction<Control>, ExpectationBackup>;
+  using PolicyType = Policy<State, Control>;
+  using ProgressCallback = std::function<void(const Progress&)>;
+
+  /// Throws ValidationError for invalid params or problem.
+  SaBPI(Problem<D, M> problem, SolverParams params = {})
+      : problem_(std::move(problem)),
+        params_((params.validate(), params)),
+        sampler_(problem_.dynamics, problem_.sample_lower, problem_.sample_upper),
+        expander_(problem_.dynamics),
+        rng_(params.seed) {
+    problem_.validate();
+    reset();
+  }
+
+  SaBPI(const SaBPI&) = delete;  // the expander refers to this solver's dynamics
+  SaBPI& operator=(const SaBPI&) = delete;
+
+  /// Forgets the tree and restarts from the root with the same seed.
+  void reset() {
+    tree_.clear();
+    problem_.model.clear_beliefs();
+    rng_.reseed(params_.seed);
+    stats_ = {};
+    const State& x0 = problem_.start;
+    const BeliefId b0 = problem_.model.initial_belief(x0);
+    tree_.add_root({x0, problem_.model.occupancy(x0), b0, 0}, problem_.model.accepted_mass(b0));
+  }
+
+  /// One iteration of Algorithm 1: select a subtree, explore it k times. Returns false when
+  /// no node anywhere can improve (the tree is exhausted).
+  bool iterate() { return iterate_until(std::chrono::steady_clock::time_point::max()); }
+
+  /// Runs iterations until a limit is reached.
+  SolveResult solve(const Limits& limits = {}, const ProgressCallback& progress = {}) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    node_cap_ = limits.max_nodes;
+    deadline_ = std::isfinite(limits.seconds)
+                    ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(std::max(0.0, limits.seconds)))
+                    : std::chrono::steady_clock::time_point::max();
+    StopReason reason = StopReason::iterations;
+    std::uint64_t done = 0;
+    for (;;) {
+      if (value() >= limits.target_value - 1e-9) {
+        reason = StopReason::target;
+        break;
+      }
+      if (done >= limits.iterations) {
+        reason = StopReason::iterations;
+        break;
+      }
+      if (limits.stop.stop_requested()) {
+        reason = StopReason::stop_request;
+        break;
+      }
+      if (std::chrono::steady_clock::now() >= deadline_) {
+        reason = StopReason::time;
+        break;
+      }
+      if (tree_.num_nodes() >= limits.max_nodes) {
+        reason = StopReason::nodes;
+        break;
+      }
+      if (memory_bytes() >= limits.max_bytes) {
+        reason = StopReason::memory;
+        break;
+      }
+      const bool more = iterate_until(deadline_);
+      ++done;
+      if (progress) progress({stats_.iterations, tree_.num_nodes(), value(), elapsed()});
+      if (!more) {
+        reason = StopReason::exhausted;
+        break;
+      }
+    }
+    node_cap_ = std::numeric_limits<std::size_t>::max();
+    deadline_ = std::chrono::steady_clock::time_point::max();
+    return {value(), reason, elapsed(), statistics()};
+  }
+
+  /// The value of the best policy found so far: exact under the model.
+  double value() const { return tree_.value(0); }
+
+  /// The best policy so far (greedy in the tree: argmax Q, or stop where stopping is best).
+  PolicyType policy() const {
+    PolicyType out(problem_.start, params_.dt);
+    auto& nodes = out.nodes();
+    std::vector<NodeId> source{0};
+    nodes.push_back(make_policy_node(0, out));
+    for (std::size_t i = 0; i < source.size(); ++i) {
+      const auto& tn = tree_.node(source[i]);
+      if (tn.best == no_id) continue;
+      const auto& act = tree_.action(tn.best);
+      const auto [first, last] = tree_.children(tn.best);
+      nodes[i].acts = true;
+      nodes[i].u = act.data.u;
+      nodes[i].steps = act.data.steps;
+      nodes[i].first_child = static_cast<std::uint32_t>(nodes.size());
+      nodes[i].num_children = last - first;
+      for (NodeId c = first; c < last; ++c) {
+        source.push_back(c);
+        nodes.push_back(make_policy_node(c, out));
+      }
+    }
+    return out;
+  }
+
+  Statistics statistics() const {
+    Statistics s = stats_;
+    s.nodes = tree_.num_nodes();
+    s.actions = tree_.num_actions();
+    s.beliefs = problem_.model.num_beliefs();
+    s.bytes = memory_bytes();
+    return s;
+  }
+
+  std::size_t memory_bytes() const { return tree_.memory_bytes() + problem_.model.memory_bytes(); }
+
+  const Tree& tree() const { return tree_; }
+  const Problem<D, M>& problem() const { return problem_; }
+  const SolverParams& params() const { return params_; }
+
+ private:
+  bool iterate_until(std::chrono::steady_clock::time_point deadline) {
+    subtree_.clear();
+    ucb_.select(tree_, 0, params_.c, subtree_);
+    expander_.clear();
+    for (NodeId n : subtree_)
+      if (improvable(n)) expander_.add(n, tree_.node(n).data.x, tree_.node(n).data.belief);
+    ++stats_.iterations;
+    if (expander_.size() == 0) return any_improvable();
+    for (std::size_t j = 0; j < params_.k && expander_.size() > 0; ++j) {
+      explore_once();
+      if (tree_.num_nodes() >= node_cap_) break;
+      // the clock is read every 32 steps: a time limit holds to well under a millisecond
+      if ((j & 31U) == 31U && std::chrono::steady_clock::now() >= deadline) break;
+    }
+    return true;
+  }
+
+  /// A node the Explore step may grow: its value is below 1 and some mass is undecided.
+  bool improvable(NodeId n) const {
+    const auto& node = tree_.node(n);
+    if (node.value >= 1.0 - 1e-12) return false;
+    const BeliefId b = node.data.belief;
+    return problem_.model.accepted_mass(b) + problem_.model.trapped_mass(b) < 1.0 - 1e-12;
+  }
+
+  bool any_improvable() const {
+    for (NodeId n = 0; n < tree_.num_nodes(); ++n)
+      if (improvable(n)) return true;
+    return false;
+  }
+
+  /// Algorithm 3: pick a node, sample (u, t), propagate until the first guard, add the
+  /// action with one child per outcome, back the values up.
+  void explore_once() {
+    const NodeId n = expander_.select(rng_, sampler_);
+    const Control u = sampler_.sample_control(rng_);
+    const double t = sampler_.sample_duration(rng_, params_.t_prop);
+    const auto max_steps =
+        static_cast<std::uint32_t>(std::max(1.0, std::ceil(t / params_.dt - 1e-9)));
+
+    const BeliefNode<State> from = tree_.node(n).data;
+    auto& model = problem_.model;
+    State x = from.x;
+    RegionMask occupancy = from.occupancy, observations = 0;
+    std::uint32_t steps = 0;
+    for (std::uint32_t i = 1; i <= max_steps; ++i) {
+      const State next = problem_.dynamics.step(x, u, params_.dt);
+      ++stats_.integration_steps;
+      if (!next.allFinite()) {
+        ++stats_.non_finite;
+        return;
+      }
+      if (!problem_.dynamics.is_valid(next)) {
+        ++stats_.truncated;
+        break;
+      }
+      x = next;
+      steps = i;
+      occupancy = model.occupancy(x);
+      observations = model.pending_observations(x, from.belief);
+      if (occupancy != from.occupancy || observations != 0) break;  // a guard
+    }
+    if (steps == 0) {
+      ++stats_.zero_length;
+      return;
+    }
+    ++stats_.expansions;
+
+    BeliefId b = from.belief;
+    if (occupancy != from.occupancy) b = model.after_letter(b, occupancy);  // DFA, then Z
+    const ActionId a = tree_.add_action(n, {u, steps});
+    // Creating an arm is its first pull: its exact Q is known at once. Without this every
+    // iteration's thousand new arms would each demand a selection first, and UCB-ST would
+    // select new random subtrees forever instead of deepening good ones (docs/semantics.md).
+    tree_.action(a).visits = 1;
+    ++tree_.node(n).visits;
+    const auto first = static_cast<NodeId>(tree_.num_nodes());
+    if (observations != 0) {
+      model.after_observations(b, observations, outcomes_);
+      for (const auto& o : outcomes_)
+        tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit}, o.probability,
+                          model.accepted_mass(o.belief));
+    } else {
+      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, model.accepted_mass(b));
+    }
+    tree_.backup(a);
+    for (auto c = first; c < tree_.num_nodes(); ++c)
+      if (improvable(c)) expander_.add(c, x, tree_.node(c).data.belief);
+  }
+
+  typename PolicyType::Node make_policy_node(NodeId id, PolicyType& out) const {
+    const auto& tn = tree_.node(id);
+    const BeliefView view = problem_.model.belief(tn.data.belief);
+    typename PolicyType::Node pn;
+    pn.x = tn.data.x;
+    pn.probability = tn.weight;
+    pn.accepted = view.accepted;
+    pn.trapped = view.trapped;
+    pn.memory = view.memory;
+    pn.observed = (tn.data.outcome & observed_bit) != 0;
+    pn.outcome = tn.data.outcome & ~observed_bit;
+    pn.belief_offset = static_cast<std::uint32_t>(out.beliefs().size());
+    pn.belief_count = static_cast<std::uint32_t>(view.entries.size());
+    out.beliefs().insert(out.beliefs().end(), view.entries.begin(), view.entries.end());
+    pn.u = Control::Zero();
+    return pn;
+  }
+
+  Problem<D, M> problem_;
+  SolverParams params_;
+  S sampler_;
+  E expander_;
+  Rng rng_;
+  Tree tree_;
+  UcbSt ucb_;
+  Statistics stats_;
+  std::vector<NodeId> subtree_;
+  std::vector<ObservationOutcome> outcomes_;
+  std::size_t node_cap_ = std::numeric_limits<std::size_t>::max();
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+};
+
+}  // namespace sabpi

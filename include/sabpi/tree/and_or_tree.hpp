@@ -1,0 +1,155 @@
+#pragma once
+/// \file
+/// A generic AND/OR tree with exact value backups. It knows nothing of planning: OR nodes
+/// choose among actions, an action (AND node) leads to weighted outcome children, and a
+/// backup rule folds the children's values into the action's Q-value.
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace sabpi {
+
+using NodeId = std::uint32_t;
+using ActionId = std::uint32_t;
+/// "No node" / "no action".
+inline constexpr std::uint32_t no_id = std::numeric_limits<std::uint32_t>::max();
+
+/// Q(a) = sum_i w_i V(child_i): the exact expectation (SaBPI, the RRT baseline).
+struct ExpectationBackup {
+  static constexpr double start = 0.0;
+  static double fold(double acc, double weight, double value) { return acc + weight * value; }
+};
+
+/// Q(a) = min_i V(child_i): the worst case over outcomes (SaBRS), weights ignored.
+struct WorstCaseBackup {
+  static constexpr double start = std::numeric_limits<double>::infinity();
+  static double fold(double acc, double, double value) { return value < acc ? value : acc; }
+};
+
+/// \brief An AND/OR tree over node payloads `NodeData` and action payloads `ActionData`.
+///
+/// V(n) = max(terminal(n), max_a Q(a)) and Q(a) = Backup over a's children. Values are
+/// kept exact by `backup` after each action is complete. An action's children are stored
+/// contiguously: add them right after `add_action`, before any other node.
+/// Visit counts (N(n), N(n, a)) are kept for bandit selection (`UcbSt`).
+template <class NodeData, class ActionData, class Backup = ExpectationBackup>
+class AndOrTree {
+ public:
+  struct Node {
+    NodeData data;
+    double terminal;        ///< value if the policy stops here
+    double value;           ///< V(n)
+    double weight;          ///< probability of reaching this node from its action
+    ActionId parent;        ///< the action this node is an outcome of (no_id at the root)
+    ActionId first_action;  ///< head of this node's action list (newest first)
+    ActionId best;          ///< argmax action, or no_id when stopping is best
+    std::uint32_t visits;   ///< N(n)
+  };
+
+  struct Action {
+    ActionData data;
+    double q;  ///< Q(n, a)
+    NodeId parent;
+    NodeId first_child;
+    std::uint32_t num_children;
+    ActionId next_sibling;
+    std::uint32_t visits;  ///< N(n, a)
+  };
+
+  void clear() {
+    nodes_.clear();
+    actions_.clear();
+  }
+  void reserve(std::size_t nodes, std::size_t actions) {
+    nodes_.reserve(nodes);
+    actions_.reserve(actions);
+  }
+
+  /// Adds the root (the tree must be empty); its value starts at `terminal`.
+  NodeId add_root(NodeData data, double terminal) {
+    nodes_.push_back({std::move(data), terminal, terminal, 1.0, no_id, no_id, no_id, 0});
+    return 0;
+  }
+
+  /// Adds an action at node `n` with no outcomes yet.
+  ActionId add_action(NodeId n, ActionData data) {
+    const auto a = static_cast<ActionId>(actions_.size());
+    actions_.push_back({std::move(data), Backup::start, n, static_cast<NodeId>(nodes_.size()), 0,
+                        nodes_[n].first_action, 0});
+    nodes_[n].first_action = a;
+    return a;
+  }
+
+  /// Adds an outcome of the newest action `a` reached with probability `weight`.
+  NodeId add_outcome(ActionId a, NodeData data, double weight, double terminal) {
+    const auto id = static_cast<NodeId>(nodes_.size());
+    Action& act = actions_[a];
+    if (act.first_child + act.num_children != id)
+      throw std::logic_error("AndOrTree::add_outcome: outcomes must follow their action");
+    ++act.num_children;
+    nodes_.push_back({std::move(data), terminal, terminal, weight, a, no_id, no_id, 0});
+    return id;
+  }
+
+  /// Recomputes Q(a) and the values on the path to the root. Values only change where they
+  /// must: the walk stops at the first node whose value and best action are unchanged.
+  void backup(ActionId a) {
+    while (a != no_id) {
+      Action& act = actions_[a];
+      double q = Backup::start;
+      for (NodeId c = act.first_child, end = c + act.num_children; c < end; ++c)
+        q = Backup::fold(q, nodes_[c].weight, nodes_[c].value);
+      act.q = q;
+      Node& n = nodes_[act.parent];
+      const double old_value = n.value;
+      const ActionId old_best = n.best;
+      if (q > n.value) {
+        n.value = q;
+        n.best = a;
+      } else if (n.best == a && q < n.value) {
+        recompute(act.parent);  // the best action got worse: only possible for user trees
+      }
+      if (n.value == old_value && n.best == old_best) return;
+      a = n.parent;
+    }
+  }
+
+  std::size_t num_nodes() const { return nodes_.size(); }
+  std::size_t num_actions() const { return actions_.size(); }
+  const Node& node(NodeId n) const { return nodes_[n]; }
+  Node& node(NodeId n) { return nodes_[n]; }
+  const Action& action(ActionId a) const { return actions_[a]; }
+  Action& action(ActionId a) { return actions_[a]; }
+  double value(NodeId n) const { return nodes_[n].value; }
+
+  /// The children of action a, as a contiguous id range [first, first + count).
+  std::pair<NodeId, NodeId> children(ActionId a) const {
+    const Action& act = actions_[a];
+    return {act.first_child, act.first_child + act.num_children};
+  }
+
+  std::size_t memory_bytes() const {
+    return nodes_.capacity() * sizeof(Node) + actions_.capacity() * sizeof(Action);
+  }
+
+ private:
+  void recompute(NodeId id) {
+    Node& n = nodes_[id];
+    n.value = n.terminal;
+    n.best = no_id;
+    for (ActionId a = n.first_action; a != no_id; a = actions_[a].next_sibling)
+      if (actions_[a].q > n.value) {
+        n.value = actions_[a].q;
+        n.best = a;
+      }
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<Action> actions_;
+};
+
+}  // namespace sabpi
