@@ -147,13 +147,13 @@ class SpatialIndex {
       // Visit the trees nearest root box first: a close answer early prunes the others.
       std::pair<double, std::uint32_t> order[max_trees];
       for (std::uint32_t t = 0; t < num_trees_; ++t) {
-        order[t] = {bound(q, trees_[t].boxes[0]), t};
+        order[t] = {bound(q, trees_[t].nodes[0].box), t};
       }
       std::sort(order, order + num_trees_);
       for (std::uint32_t i = 0; i < num_trees_; ++i) {
         if (!(order[i].first <= best.distance)) break;
         const Tree& tree = trees_[order[i].second];
-        search(tree, 0, 0, static_cast<std::uint32_t>(tree.entries.size()), q, best, accept);
+        search(tree, 0, q, best, accept);
       }
     }
     return best;
@@ -176,12 +176,19 @@ class SpatialIndex {
     P lo;
     P hi;
   };
-  /// A static k-d tree over `entries` (permuted into k-d order). Node `i` covers a range
-  /// `[b, e)`; if `e - b > leaf_size` its children `2i+1` and `2i+2` cover `[b, m)` and
-  /// `[m, e)` with `m = b + (e - b) / 2`; `boxes[i]` is the tight box of the range.
+  /// A node of a static k-d tree: it covers `entries[begin, end)`, and `box` is the tight box
+  /// of those points. An inner node's left child is the next node (pre-order), its right child
+  /// is `right`; a leaf has `right == 0`.
+  struct Node {
+    Box box;
+    std::uint32_t begin;
+    std::uint32_t end;
+    std::uint32_t right;
+  };
+  /// A static k-d tree over `entries` (permuted into k-d order); `nodes[0]` is the root.
   struct Tree {
     std::vector<Entry> entries;
-    std::vector<Box> boxes;
+    std::vector<Node> nodes;
   };
   /// A tree is never followed by more than about twice its size, so the live trees number at
   /// most about 2 log2(n / buffer_size); `flush_buffer` enforces the cap regardless.
@@ -216,48 +223,127 @@ class SpatialIndex {
   }
 
   void build_tree(Tree& tree) {
+    tree.nodes.clear();
     const auto n = static_cast<std::uint32_t>(tree.entries.size());
-    // The deepest path follows the larger (right) halves: ceil(n / 2^depth) <= leaf_size.
-    std::uint32_t depth = 0;
-    for (std::uint32_t c = n; c > params_.leaf_size; c = (c + 1) / 2) ++depth;
-    tree.boxes.resize((std::size_t{2} << depth) - 1);
-    build_node(tree, 0, 0, n);
+    build_node(tree, 0, n, tight_box(tree.entries.data(), tree.entries.data() + n));
   }
 
-  void build_node(Tree& tree, std::size_t node, std::uint32_t b, std::uint32_t e) {
-    Box& box = tree.boxes[node];
-    const Entry* first = tree.entries.data() + b;
-    box.lo = first->point;
-    box.hi = first->point;
-    for (const Entry* it = first + 1; it != tree.entries.data() + e; ++it) {
+  static Box tight_box(const Entry* first, const Entry* last) {
+    Box box{first->point, first->point};
+    for (++first; first != last; ++first) {
       for (int k = 0; k < dim; ++k) {
-        const double x = it->point[k];
+        const double x = first->point[k];
         box.lo[k] = std::min<double>(box.lo[k], x);
         box.hi[k] = std::max<double>(box.hi[k], x);
       }
     }
-    if (e - b <= params_.leaf_size) return;
-    const int axis = widest_axis(box);
-    const std::uint32_t m = b + (e - b) / 2;
-    std::nth_element(
-        tree.entries.begin() + b, tree.entries.begin() + m, tree.entries.begin() + e,
-        [axis](const Entry& x, const Entry& y) { return x.point[axis] < y.point[axis]; });
-    build_node(tree, 2 * node + 1, b, m);
-    build_node(tree, 2 * node + 2, m, e);
+    return box;
+  }
+
+  /// Builds the subtree of `entries[b, e)` within `cell` (a box containing those points, used
+  /// only to choose the split axis: the parent's cell cut at the split value, which costs
+  /// nothing, where a tight box per level would cost a pass over the points). The stored boxes
+  /// are tight, computed at the leaves and merged upwards. Returns the node's index.
+  std::uint32_t build_node(Tree& tree, std::uint32_t b, std::uint32_t e, const Box& cell) {
+    const auto node = static_cast<std::uint32_t>(tree.nodes.size());
+    tree.nodes.push_back({cell, b, e, 0});
+    if (e - b <= params_.leaf_size) {
+      tree.nodes[node].box = tight_box(tree.entries.data() + b, tree.entries.data() + e);
+      return node;
+    }
+    const int axis = widest_axis(cell);
+    double cut = 0.0;
+    const std::uint32_t m = split(tree, b, e, axis, cut);
+    Box left_cell = cell;
+    Box right_cell = cell;
+    if (axis >= 0) {
+      left_cell.hi[axis] = cut;
+      right_cell.lo[axis] = cut;
+    }
+    const std::uint32_t left = build_node(tree, b, m, left_cell);
+    const std::uint32_t right = build_node(tree, m, e, right_cell);
+    Node& nd = tree.nodes[node];
+    nd.right = right;
+    const Box& lb = tree.nodes[left].box;
+    const Box& rb = tree.nodes[right].box;
+    for (int k = 0; k < dim; ++k) {
+      nd.box.lo[k] = std::min<double>(lb.lo[k], rb.lo[k]);
+      nd.box.hi[k] = std::max<double>(lb.hi[k], rb.hi[k]);
+    }
+    return node;
+  }
+
+  /// Partitions `entries[b, e)` along `axis` at about the median and returns the split point
+  /// `m` (b < m < e); every point left of `m` has `point[axis] <= cut <=` every point right of
+  /// it. The pivot is the median of 3 to 31 evenly spaced samples and one partition
+  /// pass places it: a third of `nth_element`'s cost. A side shorter than 1/16 of the range
+  /// (a bad sample, or heavy ties) falls back to the exact median; points all equal on the
+  /// axis, or `axis < 0` (no extent), are split in the middle unchanged.
+  std::uint32_t split(Tree& tree, std::uint32_t b, std::uint32_t e, int axis, double& cut) {
+    const std::uint32_t n = e - b;
+    const std::uint32_t mid = b + n / 2;
+    if (axis < 0) return mid;
+    const auto first = tree.entries.begin() + b;
+    const auto last = tree.entries.begin() + e;
+    constexpr std::uint32_t max_samples = 31;
+    double samples[max_samples];
+    // Small nodes take fewer samples: there the sampling would cost as much as the partition.
+    const std::uint32_t s = std::min(max_samples, std::max<std::uint32_t>(3, n / 16) | 1);
+    for (std::uint32_t i = 0; i < s; ++i) {
+      const auto at = b + static_cast<std::uint32_t>((std::uint64_t{2} * i + 1) * n / (2 * s));
+      samples[i] = tree.entries[at].point[axis];
+    }
+    std::nth_element(samples, samples + s / 2, samples + s);
+    cut = samples[s / 2];
+    const double v = cut;
+    auto it =
+        partition_branchless(first, last, [axis, v](const Entry& x) { return x.point[axis] < v; });
+    if (it == first) {
+      it = partition_branchless(first, last,
+                                [axis, v](const Entry& x) { return x.point[axis] <= v; });
+    }
+    auto m = static_cast<std::uint32_t>(it - tree.entries.begin());
+    const std::uint32_t min_side = n / 16;
+    if (m - b <= min_side || e - m <= min_side) {
+      std::nth_element(
+          first, tree.entries.begin() + mid, last,
+          [axis](const Entry& x, const Entry& y) { return x.point[axis] < y.point[axis]; });
+      m = mid;
+      cut = tree.entries[mid].point[axis];
+    }
+    return m;
+  }
+
+  /// Moves the entries satisfying `pred` to the front and returns the end of that part. Lomuto
+  /// without a branch: the comparison of a median split is a coin toss, which a branching
+  /// partition pays as a misprediction per entry. Swapping unconditionally keeps
+  /// `[first, out)` satisfying and `[out, it)` not, since a swap of two failing entries is
+  /// harmless.
+  template <class It, class Pred>
+  static It partition_branchless(It first, It last, Pred pred) {
+    It out = first;
+    for (It it = first; it != last; ++it) {
+      const bool keep = pred(*it);
+      Entry tmp = *it;
+      *it = *out;
+      *out = tmp;
+      out += keep;
+    }
+    return out;
   }
 
   /// The axis along which the metric sees the box widest: the bound from the low corner to
   /// the corner moved half-way along the axis (half-way, so that a full turn of an angle does
-  /// not measure 0). Ignored coordinates measure 0 and are never chosen unless all are 0.
+  /// not measure 0). Ignored coordinates measure 0 and are never chosen; -1 if all are 0.
   int widest_axis(const Box& box) const {
-    int axis = 0;
+    int axis = -1;
     double widest = -1.0;
     for (int k = 0; k < dim; ++k) {
       if (!(box.hi[k] > box.lo[k])) continue;
       P mid = box.lo;
       mid[k] = 0.5 * (box.lo[k] + box.hi[k]);
       const double w = metric_.box_distance_bound(box.lo, mid, mid);
-      if (w > widest) {
+      if (w > 0.0 && w > widest) {
         widest = w;
         axis = k;
       }
@@ -281,23 +367,23 @@ class SpatialIndex {
   /// Branch and bound: visit the nearer child box first; visit a box only if its bound does
   /// not exceed the best distance (equal bounds are visited, for the smallest-id tie rule).
   template <class Filter>
-  void search(const Tree& tree, std::size_t node, std::uint32_t b, std::uint32_t e, const P& q,
-              Neighbor& best, Filter& accept) const {
-    if (e - b <= params_.leaf_size) {
-      scan(tree.entries.data() + b, tree.entries.data() + e, q, best, accept);
+  void search(const Tree& tree, std::uint32_t node, const P& q, Neighbor& best,
+              Filter& accept) const {
+    const Node& nd = tree.nodes[node];
+    if (nd.right == 0) {
+      scan(tree.entries.data() + nd.begin, tree.entries.data() + nd.end, q, best, accept);
       return;
     }
-    const std::uint32_t m = b + (e - b) / 2;
-    const std::size_t left = 2 * node + 1;
-    const std::size_t right = left + 1;
-    const double bl = bound(q, tree.boxes[left]);
-    const double br = bound(q, tree.boxes[right]);
+    const std::uint32_t left = node + 1;
+    const std::uint32_t right = nd.right;
+    const double bl = bound(q, tree.nodes[left].box);
+    const double br = bound(q, tree.nodes[right].box);
     if (bl <= br) {
-      if (bl <= best.distance) search(tree, left, b, m, q, best, accept);
-      if (br <= best.distance) search(tree, right, m, e, q, best, accept);
+      if (bl <= best.distance) search(tree, left, q, best, accept);
+      if (br <= best.distance) search(tree, right, q, best, accept);
     } else {
-      if (br <= best.distance) search(tree, right, m, e, q, best, accept);
-      if (bl <= best.distance) search(tree, left, b, m, q, best, accept);
+      if (br <= best.distance) search(tree, right, q, best, accept);
+      if (bl <= best.distance) search(tree, left, q, best, accept);
     }
   }
 
