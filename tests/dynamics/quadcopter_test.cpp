@@ -137,6 +137,9 @@ TEST_SUITE("dynamics") {
     const Quad::State lo = quad.state_lower(), hi = quad.state_upper();
     CHECK((x.array() >= lo.array()).all());
     CHECK((x.array() <= hi.array()).all());
-    CHECK(quad.control_upper()[0] == doctest::Approx(2.0 * 0.468 * 9.81));
+    CHECK(quad.control_upper() == Quad::Control{2.0 * 0.468 * 9.81, 0.01, 0.01, 0.005});
+    CHECK(quad.control_lower() == Quad::Control{0.0, -0.01, -0.01, -0.005});
+    const Quad heavy({.mass = 1.0, .max_thrust_to_weight = 3.0});
+    CHECK(heavy.control_upper()[0] == doctest::Approx(3.0 * 9.81));
   }
 }

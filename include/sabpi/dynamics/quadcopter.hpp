@@ -35,11 +35,12 @@ struct QuadcopterParams {
   double tilt_max = std::numbers::pi / 4.0;
   /// Body-rate limit: valid iff |p|, |q|, |r| <= rate_max [rad/s].
   double rate_max = std::numbers::pi;
-  /// Control box: (T, τx, τy, τz). Thrust in [0, 2 m g] N (m g = 4.591 N hovers); torques small
-  /// enough (|τ| <= 0.01 N m roll/pitch, 0.005 N m yaw: about 2 rad/s^2 and 0.6 rad/s^2) that
-  /// randomly sampled controls do not flip the vehicle within a propagation.
-  Eigen::Vector4d control_lower{0.0, -0.01, -0.01, -0.005};
-  Eigen::Vector4d control_upper{2.0 * 0.468 * 9.81, 0.01, 0.01, 0.005};
+  /// Control box (T, τx, τy, τz) = [0, max_thrust_to_weight m g] x [-torque_max, torque_max]:
+  /// thrust up to twice the weight (m g = 4.591 N hovers); torques small enough (0.01 N m roll
+  /// and pitch, 0.005 N m yaw: about 2 rad/s^2 and 0.6 rad/s^2) that randomly sampled controls
+  /// do not flip the vehicle within a propagation.
+  double max_thrust_to_weight = 2.0;
+  Eigen::Vector3d torque_max{0.01, 0.01, 0.005};
   /// Metric weights: w_p |p_a - p_b| + w_v |v_a - v_b| + w_η |η_a ⊖ η_b| + w_ω |ω_a - ω_b|,
   /// where η ⊖ is the per-angle circular difference. Attitude and rates are ignored by default.
   double position_weight = 1.0;
@@ -116,8 +117,13 @@ class Quadcopter {
            std::abs(x[6]) <= params_.tilt_max && std::abs(x[7]) <= params_.tilt_max &&
            (x.segment<3>(9).array().abs() <= params_.rate_max).all();
   }
-  Control control_lower() const { return params_.control_lower; }
-  Control control_upper() const { return params_.control_upper; }
+  Control control_lower() const {
+    return Control{0.0, -params_.torque_max[0], -params_.torque_max[1], -params_.torque_max[2]};
+  }
+  Control control_upper() const {
+    return Control{params_.max_thrust_to_weight * params_.mass * params_.gravity,
+                   params_.torque_max[0], params_.torque_max[1], params_.torque_max[2]};
+  }
   State state_lower() const {
     State s;
     s << params_.position_lower, Eigen::Vector3d::Constant(-params_.speed_max), -params_.tilt_max,
