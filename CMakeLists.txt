@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.23)
+
+project(
+  sabpi
+  VERSION 0.1.0
+  DESCRIPTION "Sampling-based task and kinodynamic motion planning under semantic uncertainty"
+  HOMEPAGE_URL "https://github.com/sabpi/sabpi"
+  LANGUAGES CXX)
+
+# Everything but the library itself defaults on only when sabpi is the top-level project, so that
+# a parent project's add_subdirectory() costs nothing beyond the INTERFACE target.
+option(SABPI_BUILD_TESTS "Build the doctest suite and register it with CTest" ${PROJECT_IS_TOP_LEVEL})
+option(SABPI_BUILD_BENCH "Build the Google Benchmark executables (bench/)" ${PROJECT_IS_TOP_LEVEL})
+option(SABPI_BUILD_EXAMPLES "Build the examples and run each as a test" ${PROJECT_IS_TOP_LEVEL})
+option(SABPI_BUILD_TOOLS "Build the sabpi command-line tool (bin/sabpi)" ${PROJECT_IS_TOP_LEVEL})
+option(SABPI_INSTALL "Generate the install rules (headers, CMake package, pkg-config file)" ON)
+include(CMakeDependentOption)
+cmake_dependent_option(SABPI_QUALITY_TESTS
+  "Register the quality gates: header checks, format, sanitizer build, consumer projects" ON
+  "SABPI_BUILD_TESTS;PROJECT_IS_TOP_LEVEL" OFF)
+cmake_dependent_option(SABPI_COMPILE_TESTS
+  "Build tests/static and register the negative compile tests of tests/compile_fail" ON
+  "SABPI_BUILD_TESTS" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# --- the library: headers only, Eigen its one usage requirement -------------------------------
+file(GLOB_RECURSE sabpi_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/sabpi/*.hpp")
+
+add_library(sabpi_headers INTERFACE)
+add_library(sabpi::sabpi ALIAS sabpi_headers)
+set_target_properties(sabpi_headers PROPERTIES EXPORT_NAME sabpi)
+target_compile_features(sabpi_headers INTERFACE cxx_std_20)
+target_link_libraries(sabpi_headers INTERFACE Eigen3::Eigen)
+target_sources(
+  sabpi_headers
+  INTERFACE FILE_SET HEADERS
+            BASE_DIRS "${PROJECT_SOURCE_DIR}/include"
+            FILES ${sabpi_headers})
+
+if(SABPI_INSTALL)
+  include(cmake/SabpiInstall.cmake)
+endif()
+if(NOT PROJECT_IS_TOP_LEVEL)
+  include(cmake/SabpiBuildTreePackage.cmake)
+endif()
+
+# --- everything else ----------------------------------------------------------------------------
+if(SABPI_BUILD_TESTS OR SABPI_BUILD_EXAMPLES OR SABPI_BUILD_BENCH OR SABPI_BUILD_TOOLS)
+  include(cmake/SabpiTargets.cmake)
+endif()
+if(SABPI_BUILD_TESTS OR SABPI_BUILD_EXAMPLES)
+  enable_testing()
+endif()
+if(SABPI_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(SABPI_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(SABPI_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SABPI_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

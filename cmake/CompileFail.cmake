@@ -1,0 +1,31 @@
+# cmake -DCOMPILER=<c++> -DSOURCE=<file.cpp> -DFLAGS=<flag|flag|...> -P CompileFail.cmake
+#
+# A negative compile test: passes iff compiling SOURCE fails and the compiler's diagnostics match
+# the CMake regular expression on SOURCE's first line, `// expect-error: <regex>`. The regex
+# guards against the test passing for the wrong reason (a typo, a missing include).
+foreach(_var COMPILER SOURCE FLAGS)
+  if(NOT DEFINED ${_var})
+    message(FATAL_ERROR "CompileFail.cmake: -D${_var}=... is required")
+  endif()
+endforeach()
+
+file(STRINGS "${SOURCE}" _first LIMIT_COUNT 1)
+if(NOT _first MATCHES "^[ \t]*//[ \t]*expect-error:[ \t]*(.*[^ \t\r])[ \t\r]*$")
+  message(FATAL_ERROR "${SOURCE}: the first line must read `// expect-error: <regex>`")
+endif()
+set(_regex "${CMAKE_MATCH_1}")
+
+string(REPLACE "|" ";" _flags "${FLAGS}")
+execute_process(
+  COMMAND "${COMPILER}" ${_flags} -fdiagnostics-color=never "${SOURCE}"
+  RESULT_VARIABLE _rc
+  OUTPUT_VARIABLE _out
+  ERROR_VARIABLE _out)
+
+if(_rc EQUAL 0)
+  message(FATAL_ERROR "${SOURCE} compiled, but it must not (expected an error matching /${_regex}/)")
+endif()
+if(NOT _out MATCHES "${_regex}")
+  message(FATAL_ERROR "${SOURCE} failed to compile, but no diagnostic matches /${_regex}/:\n${_out}")
+endif()
+message(STATUS "${SOURCE} failed to compile as expected (/${_regex}/ matched)")

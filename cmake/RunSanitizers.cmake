@@ -1,0 +1,48 @@
+# cmake -DSOURCE_DIR=<repo> -DBINARY_DIR=<dir> -DGENERATOR=<gen> [-DMAKE_PROGRAM=<ninja>]
+#       [-DCXX=<c++>] -P RunSanitizers.cmake
+#
+# Configures BINARY_DIR (nested in the main build, so there is one top-level build directory)
+# as an AddressSanitizer + UndefinedBehaviorSanitizer build of the doctest suite only, builds it
+# with two jobs and runs its ctest. Incremental: a second run rebuilds only what changed.
+# -O1 keeps the doubled compile cost down while leaving the sanitizers' reports readable.
+foreach(_var SOURCE_DIR BINARY_DIR GENERATOR)
+  if(NOT DEFINED ${_var})
+    message(FATAL_ERROR "RunSanitizers.cmake: -D${_var}=... is required")
+  endif()
+endforeach()
+
+set(_sanitize "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all")
+set(_configure
+    "${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${BINARY_DIR}" -G "${GENERATOR}"
+    -DCMAKE_BUILD_TYPE=Sanitize
+    "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -g1 ${_sanitize}"
+    "-DCMAKE_EXE_LINKER_FLAGS_SANITIZE=-fsanitize=address,undefined"
+    -DSABPI_BUILD_TESTS=ON -DSABPI_BUILD_BENCH=OFF -DSABPI_BUILD_EXAMPLES=OFF
+    -DSABPI_BUILD_TOOLS=OFF -DSABPI_QUALITY_TESTS=OFF -DSABPI_COMPILE_TESTS=OFF
+    -DSABPI_INSTALL=OFF)
+if(MAKE_PROGRAM)
+  list(APPEND _configure "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}")
+endif()
+if(CXX)
+  list(APPEND _configure "-DCMAKE_CXX_COMPILER=${CXX}")
+endif()
+
+# Any sanitizer report is fatal; leaks count too. A developer's own settings win.
+if(NOT DEFINED ENV{ASAN_OPTIONS})
+  set(ENV{ASAN_OPTIONS} "detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1")
+endif()
+if(NOT DEFINED ENV{UBSAN_OPTIONS})
+  set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
+endif()
+
+function(_run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE _rc COMMAND_ECHO STDOUT)
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "failed (${_rc})")
+  endif()
+endfunction()
+
+_run(${_configure})
+_run("${CMAKE_COMMAND}" --build "${BINARY_DIR}" --parallel 2)
+_run("${CMAKE_CTEST_COMMAND}" --test-dir "${BINARY_DIR}" --output-on-failure --no-tests=error
+     --parallel 2)

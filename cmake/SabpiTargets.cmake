@@ -1,0 +1,26 @@
+# Shared pieces for sabpi's own executables (tests, examples, benchmarks, the CLI).
+
+# The warning set every sabpi translation unit compiles with. Warnings are errors only in the
+# header-quality tests (tests/quality), so that a new warning never blocks a developer's build.
+if(NOT TARGET sabpi_warnings)
+  add_library(sabpi_warnings INTERFACE)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(sabpi_warnings INTERFACE -Wall -Wextra -Wpedantic)
+  elseif(MSVC)
+    target_compile_options(sabpi_warnings INTERFACE /W4 /permissive-)
+  endif()
+endif()
+
+# Runnable artefacts (the CLI, benchmarks, examples) land in <build>/bin.
+set(SABPI_BIN_DIR "${PROJECT_BINARY_DIR}/bin")
+
+# sabpi_first_line_marker(<file> <key> <out-var>): if the first line of <file> reads
+# `// <key>: <value>`, sets <out-var> to <value>, else to the empty string.
+function(sabpi_first_line_marker file key out_var)
+  file(STRINGS "${file}" _first LIMIT_COUNT 1)
+  set(_value "")
+  if(_first MATCHES "^[ \t]*//[ \t]*${key}:[ \t]*(.*[^ \t\r])[ \t\r]*$")
+    set(_value "${CMAKE_MATCH_1}")
+  endif()
+  set(${out_var} "${_value}" PARENT_SCOPE)
+endfunction()
