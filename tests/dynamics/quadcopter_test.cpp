@@ -57,7 +57,7 @@ TEST_SUITE("dynamics") {
     const double mg = quad.params().mass * quad.params().gravity;
     const double tau = 0.004, izz = quad.params().inertia[2];
     const Quad::Control u{mg, 0.0, 0.0, tau};
-    const Quad::State x0 = hover_state(-0.2);
+    const Quad::State x0 = hover_state(2.0);
     const sabpi::Integrated<Quad> d(quad);
     const double dt = 0.01;
     const int n = 300;
@@ -66,6 +66,8 @@ TEST_SUITE("dynamics") {
     // r = τ t / Izz, ψ = ψ0 + τ t^2 / (2 Izz): 1.36 rad/s and 1.84 rad after 3 s (wraps past π).
     CHECK(x[11] == doctest::Approx(tau * t / izz).epsilon(1e-12));
     CHECK(sabpi::angle_distance(x[8], x0[8] + tau * t * t / (2.0 * izz)) < 1e-10);
+    CHECK(x[8] > -std::numbers::pi);
+    CHECK(x[8] < 0.0);  // 3.84 rad, normalised to 3.84 - 2π
     CHECK(x[6] == 0.0);
     CHECK(x[7] == 0.0);
     CHECK(x[9] == 0.0);
@@ -141,5 +143,31 @@ TEST_SUITE("dynamics") {
     CHECK(quad.control_lower() == Quad::Control{0.0, -0.01, -0.01, -0.005});
     const Quad heavy({.mass = 1.0, .max_thrust_to_weight = 3.0});
     CHECK(heavy.control_upper()[0] == doctest::Approx(3.0 * 9.81));
+  }
+
+  TEST_CASE("RK4 converges at fourth order on the full nonlinear quadcopter") {
+    // No closed form here: the reference is RK4 itself at a 250x finer step.
+    const sabpi::Integrated<Quad> d;
+    Quad::State x0 = hover_state(0.5);
+    x0[3] = 0.4;
+    x0[6] = 0.2;
+    x0[7] = -0.1;
+    x0[9] = 0.3;
+    x0[10] = -0.2;
+    x0[11] = 0.5;
+    const Quad::Control u{5.0, 0.004, -0.006, 0.002};
+    auto run = [&](int n) {
+      const double dt = 1.0 / n;
+      Quad::State x = x0;
+      for (int i = 0; i < n; ++i) x = d.step(x, u, dt);
+      return x;
+    };
+    const Quad::State reference = run(2500);
+    const double e1 = (run(10) - reference).norm();
+    const double e2 = (run(20) - reference).norm();
+    const double e3 = (run(40) - reference).norm();
+    MESSAGE("quadcopter RK4 errors ", e1, " ", e2, " ", e3, " ratios ", e1 / e2, " ", e2 / e3);
+    CHECK(e1 / e2 == doctest::Approx(16.0).epsilon(0.15));
+    CHECK(e2 / e3 == doctest::Approx(16.0).epsilon(0.15));
   }
 }
