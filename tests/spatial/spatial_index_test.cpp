@@ -48,9 +48,21 @@ Counts run_session(Index& index, Brute& brute, PointGen& rng, Gen gen,
     if (bulk) {
       initial.clear();
       for (std::uint32_t i = 0; i < size / 2; ++i) initial.emplace_back(gen(), next_id + 3 * i);
-      index.build(initial);
-      brute.build(initial);
-      stored = size / 2;
+      if (rng.uniform(0.0, 1.0) < 0.5) {
+        index.build(initial);
+        brute.build(initial);
+      } else {
+        // Bulk insertion on top of a few single inserts (and of the trees they built).
+        for (std::uint32_t i = 0; i < 40; ++i) {
+          const P p = gen();
+          index.insert(p, 2000000u + i);
+          brute.insert(p, 2000000u + i);
+        }
+        index.insert_bulk(initial);
+        brute.insert_bulk(initial);
+        stored += 40;
+      }
+      stored += size / 2;
     }
     std::uint32_t id = next_id + 3 * stored + 1;
     while (stored < size) {

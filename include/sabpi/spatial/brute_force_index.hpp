@@ -46,6 +46,12 @@ class BruteForceIndex {
     for (const auto& [point, id] : items) insert(point, id);
   }
 
+  /// Adds every `(point, id)` of `items`.
+  template <class Range>
+  void insert_bulk(const Range& items) {
+    for (const auto& [point, id] : items) insert(point, id);
+  }
+
   /// The id of the point nearest to `q`. Precondition: `!empty()`.
   [[nodiscard]] std::uint32_t nearest(const P& q) const {
     assert(!empty());

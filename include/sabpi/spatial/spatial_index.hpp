@@ -26,7 +26,7 @@ namespace sabpi {
 /// Runtime knobs of `SpatialIndex` (designated initialisers: `{.leaf_size = 16}`).
 struct SpatialIndexParams {
   /// A k-d node with at most this many points is a leaf, scanned linearly. At least 1.
-  std::uint32_t leaf_size = 8;
+  std::uint32_t leaf_size = 32;
   /// Inserted points wait in a linear buffer; when it holds this many they are merged into the
   /// forest. At least 1.
   std::uint32_t buffer_size = 32;
@@ -122,6 +122,21 @@ class SpatialIndex {
       }
     } else {
       for (const auto& [point, id] : items) insert(point, static_cast<std::uint32_t>(id));
+    }
+  }
+
+  /// Adds every `(point, id)` of `items` (as in `build`) with a single merge: one rebuild of the
+  /// merged trees, where as many `insert` calls would rebuild each point about
+  /// log2(n / buffer_size) times. Use it (or `build`) to refill the index after `clear()`.
+  template <class Range>
+  void insert_bulk(const Range& items) {
+    for (const auto& [point, id] : items) {
+      assert(id != no_neighbor);
+      buffer_.push_back({point, static_cast<std::uint32_t>(id)});
+      ++size_;
+    }
+    if constexpr (uses_tree) {
+      if (buffer_.size() >= params_.buffer_size) flush_buffer();
     }
   }
 
