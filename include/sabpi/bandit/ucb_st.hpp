@@ -17,8 +17,9 @@ namespace sabpi {
 /// \brief Selects a policy subtree of an AND/OR tree by UCB1 at every OR node.
 ///
 /// From the root: N(n) += 1; if n has actions, pick argmax Q(n, a) + c sqrt(2 ln N(n) /
-/// N(n, a)) (an action never selected goes first, the newest first among those), N(n, a)
-/// += 1, and recurse into every outcome of that action. With c = 0 it follows the greedy
+/// N(n, a)) (an action never selected goes first, the newest first among those; equal
+/// scores go to the better tie-breaker of Q), N(n, a) += 1, and recurse into every outcome
+/// of that action. With c = 0 it follows the greedy
 /// (current best) policy. Works on any tree with `AndOrTree`'s node and action fields.
 class UcbSt {
  public:
@@ -51,7 +52,7 @@ class UcbSt {
     if (node.first_action == no_id) return no_id;
     const double log_n = std::log(static_cast<double>(node.visits > 0 ? node.visits : 1));
     ActionId best = no_id;
-    double best_score = -std::numeric_limits<double>::infinity();
+    Score best_score{-std::numeric_limits<double>::infinity(), 0};
     for (ActionId a = node.first_action; a != no_id; a = tree.action(a).next_sibling) {
       const auto& act = tree.action(a);
       if (act.visits == 0) {
@@ -60,8 +61,8 @@ class UcbSt {
       }
       const double bonus =
           (c > 0 && act.visits > 0) ? c * std::sqrt(2.0 * log_n / act.visits) : 0.0;
-      const double score = act.q + bonus;
-      if (score > best_score) {
+      const Score score{act.q.value + bonus, act.q.tie};
+      if (best == no_id || score.beats(best_score)) {
         best_score = score;
         best = a;
       }

@@ -4,6 +4,7 @@
 /// PO-SHS's discrete part. Beliefs over the joint (q, e) are interned: each distinct belief
 /// is stored once and nodes refer to it by id.
 
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -185,6 +186,43 @@ class PoHmm {
   }
 
   double accepted_mass(BeliefId b) const { return records_[b].accepted; }
+  /// Task progress, -E[letters still needed to accept]: a search tie-breaker, not a value.
+  double progress(BeliefId b) const { return records_[b].progress; }
+  /// Prepares `progress`: breadth-first distances to acceptance over the letters that the
+  /// given occupancies (e.g. of sampled states) produce in any environment state. Only a
+  /// search heuristic: it never changes a value. Skipped (all 0) when too large.
+  void prepare_progress(const std::vector<RegionMask>& occupancies) {
+    const std::size_t nq = automaton_.num_states();
+    distance_.assign(nq, 0.0);
+    std::vector<Letter> letters;
+    for (RegionMask occ : occupancies)
+      for (std::size_t e = 0; e < environment_.size(); ++e) letters.push_back(letter(occ, e));
+    std::sort(letters.begin(), letters.end());
+    letters.erase(std::unique(letters.begin(), letters.end()), letters.end());
+    if (nq * letters.size() > 4'000'000) return;
+    std::vector<std::vector<AutomatonState>> incoming(nq);
+    for (AutomatonState q = 0; q < nq; ++q)
+      for (Letter l : letters) incoming[automaton_.next(q, l)].push_back(q);
+    const double unreachable = static_cast<double>(nq) + 1.0;
+    distance_.assign(nq, unreachable);
+    std::vector<AutomatonState> frontier;
+    for (AutomatonState q = 0; q < nq; ++q)
+      if (automaton_.is_accepting(q)) {
+        distance_[q] = 0;
+        frontier.push_back(q);
+      }
+    for (std::size_t i = 0; i < frontier.size(); ++i)
+      for (AutomatonState p : incoming[frontier[i]])
+        if (distance_[p] == unreachable) {
+          distance_[p] = distance_[frontier[i]] + 1;
+          frontier.push_back(p);
+        }
+  }
+
+  /// Fewest letters (of those the regions can produce) from q to acceptance.
+  double distance_to_acceptance(AutomatonState q) const {
+    return q < distance_.size() ? distance_[q] : 0.0;
+  }
   double trapped_mass(BeliefId b) const { return records_[b].trapped; }
 
   // ---- execution in a true environment ----------------------------------------------------
@@ -285,6 +323,7 @@ class PoHmm {
     std::uint32_t count;
     double accepted;
     double trapped;
+    double progress;
   };
 
   void check_region(const R& region, const std::string& what) const {
@@ -324,8 +363,9 @@ class PoHmm {
         if (same) return id;
       }
     }
-    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0};
+    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0};
     for (const auto& entry : scratch_) {
+      rec.progress -= entry.p * distance_to_acceptance(entry.q);
       if (automaton_.is_accepting(entry.q))
         rec.accepted += entry.p;
       else if (automaton_.is_trap(entry.q))
@@ -354,6 +394,7 @@ class PoHmm {
   std::vector<BeliefId> next_same_hash_;
   std::vector<BeliefEntry> scratch_;
   std::vector<ObservationOutcome> staged_;
+  std::vector<double> distance_;  ///< per automaton state, see compute_distances
 };
 
 }  // namespace sabpi

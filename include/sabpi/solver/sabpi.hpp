@@ -158,9 +158,20 @@ class SaBPI {
     problem_.model.clear_beliefs();
     rng_.reseed(params_.seed);
     stats_ = {};
+    if constexpr (requires(std::vector<RegionMask> v) { problem_.model.prepare_progress(v); }) {
+      // The letters the workspace can produce, from states sampled with a generator of
+      // their own (the planner's stream stays as the seed made it).
+      Rng probe(params_.seed ^ 0x5eed5eed5eedULL);
+      std::vector<RegionMask> seen{problem_.model.occupancy(problem_.start)};
+      for (int i = 0; i < 4096; ++i)
+        seen.push_back(problem_.model.occupancy(sampler_.sample_state(probe)));
+      std::sort(seen.begin(), seen.end());
+      seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+      problem_.model.prepare_progress(seen);
+    }
     const State& x0 = problem_.start;
     const BeliefId b0 = problem_.model.initial_belief(x0);
-    tree_.add_root({x0, problem_.model.occupancy(x0), b0, 0}, problem_.model.accepted_mass(b0));
+    tree_.add_root({x0, problem_.model.occupancy(x0), b0, 0}, score(b0));
   }
 
   /// One iteration of Algorithm 1: select a subtree, explore it k times. Returns false when
@@ -278,10 +289,18 @@ class SaBPI {
     return true;
   }
 
+  /// A leaf's value: its accepted mass, ties broken by task progress when the model has it.
+  Score score(BeliefId b) const {
+    if constexpr (requires { problem_.model.progress(b); })
+      return {problem_.model.accepted_mass(b), problem_.model.progress(b)};
+    else
+      return {problem_.model.accepted_mass(b), 0.0};
+  }
+
   /// A node the Explore step may grow: its value is below 1 and some mass is undecided.
   bool improvable(NodeId n) const {
     const auto& node = tree_.node(n);
-    if (node.value >= 1.0 - 1e-12) return false;
+    if (node.value.value >= 1.0 - 1e-12) return false;
     const BeliefId b = node.data.belief;
     return problem_.model.accepted_mass(b) + problem_.model.trapped_mass(b) < 1.0 - 1e-12;
   }
@@ -342,9 +361,9 @@ class SaBPI {
       model.after_observations(b, observations, outcomes_);
       for (const auto& o : outcomes_)
         tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit}, o.probability,
-                          model.accepted_mass(o.belief));
+                          score(o.belief));
     } else {
-      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, model.accepted_mass(b));
+      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, score(b));
     }
     tree_.backup(a);
     for (auto c = first; c < tree_.num_nodes(); ++c)

@@ -18,31 +18,49 @@ using ActionId = std::uint32_t;
 /// "No node" / "no action".
 inline constexpr std::uint32_t no_id = std::numeric_limits<std::uint32_t>::max();
 
-/// Q(a) = sum_i w_i V(child_i): the exact expectation (SaBPI, the RRT baseline).
-struct ExpectationBackup {
-  static constexpr double start = 0.0;
-  static double fold(double acc, double weight, double value) { return acc + weight * value; }
+/// A node or action value with a tie-breaker: ordered by `value`, then by `tie` (both
+/// higher is better). The tie-breaker never changes which value is reported, only which of
+/// several equally valued actions counts as best (e.g. the one making more task progress).
+struct Score {
+  double value = 0;
+  double tie = 0;
+
+  friend bool operator==(const Score&, const Score&) = default;
+  /// Strictly better in the lexicographic order.
+  bool beats(const Score& o) const { return value > o.value || (value == o.value && tie > o.tie); }
 };
 
-/// Q(a) = min_i V(child_i): the worst case over outcomes (SaBRS), weights ignored.
+/// Q(a) = sum_i w_i V(child_i), on both parts: the exact expectation (SaBPI, RRT baseline).
+struct ExpectationBackup {
+  static constexpr Score start{0.0, 0.0};
+  static Score fold(const Score& acc, double weight, const Score& child) {
+    return {acc.value + weight * child.value, acc.tie + weight * child.tie};
+  }
+};
+
+/// Q(a) = min_i V(child_i) in the lexicographic order, weights ignored: the worst case over
+/// outcomes (SaBRS).
 struct WorstCaseBackup {
-  static constexpr double start = std::numeric_limits<double>::infinity();
-  static double fold(double acc, double, double value) { return value < acc ? value : acc; }
+  static constexpr Score start{std::numeric_limits<double>::infinity(),
+                               std::numeric_limits<double>::infinity()};
+  static Score fold(const Score& acc, double, const Score& child) {
+    return acc.beats(child) ? child : acc;
+  }
 };
 
 /// \brief An AND/OR tree over node payloads `NodeData` and action payloads `ActionData`.
 ///
-/// V(n) = max(terminal(n), max_a Q(a)) and Q(a) = Backup over a's children. Values are
-/// kept exact by `backup` after each action is complete. An action's children are stored
-/// contiguously: add them right after `add_action`, before any other node.
-/// Visit counts (N(n), N(n, a)) are kept for bandit selection (`UcbSt`).
+/// V(n) = max(terminal(n), max_a Q(a)) and Q(a) = Backup over a's children, in the order of
+/// `Score`. Values are kept exact by `backup` after each action is complete. An action's children
+/// are stored contiguously: add them right after `add_action`, before any other node. Visit counts
+/// (N(n), N(n, a)) are kept for bandit selection (`UcbSt`).
 template <class NodeData, class ActionData, class Backup = ExpectationBackup>
 class AndOrTree {
  public:
   struct Node {
     NodeData data;
-    double terminal;        ///< value if the policy stops here
-    double value;           ///< V(n)
+    Score terminal;         ///< value if the policy stops here
+    Score value;            ///< V(n)
     double weight;          ///< probability of reaching this node from its action
     ActionId parent;        ///< the action this node is an outcome of (no_id at the root)
     ActionId first_action;  ///< head of this node's action list (newest first)
@@ -52,7 +70,7 @@ class AndOrTree {
 
   struct Action {
     ActionData data;
-    double q;  ///< Q(n, a)
+    Score q;  ///< Q(n, a)
     NodeId parent;
     NodeId first_child;
     std::uint32_t num_children;
@@ -70,7 +88,7 @@ class AndOrTree {
   }
 
   /// Adds the root (the tree must be empty); its value starts at `terminal`.
-  NodeId add_root(NodeData data, double terminal) {
+  NodeId add_root(NodeData data, Score terminal) {
     nodes_.push_back({std::move(data), terminal, terminal, 1.0, no_id, no_id, no_id, 0});
     return 0;
   }
@@ -85,7 +103,7 @@ class AndOrTree {
   }
 
   /// Adds an outcome of the newest action `a` reached with probability `weight`.
-  NodeId add_outcome(ActionId a, NodeData data, double weight, double terminal) {
+  NodeId add_outcome(ActionId a, NodeData data, double weight, Score terminal) {
     const auto id = static_cast<NodeId>(nodes_.size());
     Action& act = actions_[a];
     if (act.first_child + act.num_children != id)
@@ -100,17 +118,17 @@ class AndOrTree {
   void backup(ActionId a) {
     while (a != no_id) {
       Action& act = actions_[a];
-      double q = Backup::start;
+      Score q = Backup::start;
       for (NodeId c = act.first_child, end = c + act.num_children; c < end; ++c)
         q = Backup::fold(q, nodes_[c].weight, nodes_[c].value);
       act.q = q;
       Node& n = nodes_[act.parent];
-      const double old_value = n.value;
+      const Score old_value = n.value;
       const ActionId old_best = n.best;
-      if (q > n.value) {
+      if (q.beats(n.value)) {
         n.value = q;
         n.best = a;
-      } else if (n.best == a && q < n.value) {
+      } else if (n.best == a && n.value.beats(q)) {
         recompute(act.parent);  // the best action got worse: only possible for user trees
       }
       if (n.value == old_value && n.best == old_best) return;
@@ -124,7 +142,8 @@ class AndOrTree {
   Node& node(NodeId n) { return nodes_[n]; }
   const Action& action(ActionId a) const { return actions_[a]; }
   Action& action(ActionId a) { return actions_[a]; }
-  double value(NodeId n) const { return nodes_[n].value; }
+  /// V(n) without its tie-breaker.
+  double value(NodeId n) const { return nodes_[n].value.value; }
 
   /// The children of action a, as a contiguous id range [first, first + count).
   std::pair<NodeId, NodeId> children(ActionId a) const {
@@ -142,7 +161,7 @@ class AndOrTree {
     n.value = n.terminal;
     n.best = no_id;
     for (ActionId a = n.first_action; a != no_id; a = actions_[a].next_sibling)
-      if (actions_[a].q > n.value) {
+      if (actions_[a].q.beats(n.value)) {
         n.value = actions_[a].q;
         n.best = a;
       }
