@@ -85,17 +85,19 @@ concept Sampler = Dynamics<D> && requires(S& s, Rng& rng, double t_max) {
 
 /// \brief The node-selection half of the Explore step (RRT-style, EST-style, ...).
 ///
-/// Must provide: construction from the dynamics, `clear()` (a new subtree is selected),
-/// `add(id, x, mode)` (a node of the subtree that can still improve, at state x, in the
-/// discrete mode `mode`: its belief id), `size()`, and
-/// `select(rng, sampler)` (precondition: size() > 0) returning the node to expand.
-/// The compiler cannot check: that `select` returns an id that was added since `clear()`,
-/// and that it depends only on its inputs and `rng`.
+/// Nodes belong to modes, dense ids of the discrete states (belief, occupied regions). Must
+/// provide: construction from the dynamics; `reset()` (a new solve); `add(id, x, mode)` (a node
+/// that can still improve joins `mode` for good); `clear()` and `activate(mode)` (the modes the
+/// selected policy subtree reaches); `size()` (nodes in active modes); and `select(rng, sampler)`
+/// (precondition: size() > 0) returning the node to expand. The compiler cannot check: that
+/// `select` returns a node of an active mode, and that it depends only on its inputs and `rng`.
 /// Satisfied by: `RrtExpander<D>`, `EstExpander<D>`.
 template <class E, class D, class S>
 concept Expander = Dynamics<D> && std::constructible_from<E, const D&> &&
     requires(E& e, const typename D::State& x, std::uint32_t id, Rng& rng, S& s) {
+  e.reset();
   e.clear();
+  e.activate(id);
   e.add(id, x, id);
   { e.size() } -> std::convertible_to<std::size_t>;
   { e.select(rng, s) } -> std::convertible_to<std::uint32_t>;

@@ -13,11 +13,10 @@
 
 namespace sabpi {
 
-/// \brief Picks a uniformly random occupied grid cell, then a uniformly random node in it,
-/// so a node's chance falls with the number of nodes sharing its cell.
-///
-/// A cell is a discrete mode (belief) and a square of `cell_size` over the first two state
-/// coordinates (the workspace position of the library's models).
+/// \brief Per discrete mode (as in `RrtExpander`), a grid of cells of `cell_size` over the
+/// first two state coordinates (the workspace position of the library's models): `select`
+/// picks an active mode, then one of its occupied cells, then a node of that cell, all
+/// uniformly, so a node's chance falls with the number of nodes sharing its cell.
 template <Dynamics D>
 class EstExpander {
  public:
@@ -25,41 +24,71 @@ class EstExpander {
 
   explicit EstExpander(const D&, double cell_size = 0.5) : inverse_cell_(1.0 / cell_size) {}
 
-  void clear() {
-    cell_of_key_.clear();
-    for (auto& c : cells_) c.clear();
-    used_ = 0;
+  void reset() {
+    modes_.clear();
+    slot_of_mode_.clear();
+    active_.clear();
     size_ = 0;
   }
 
+  void clear() {
+    for (std::uint32_t s : active_) modes_[s].active = false;
+    active_.clear();
+    size_ = 0;
+  }
+
+  void activate(std::uint32_t mode) {
+    const std::uint32_t s = slot(mode);
+    if (modes_[s].active) return;
+    modes_[s].active = true;
+    active_.push_back(s);
+    size_ += modes_[s].count;
+  }
+
   void add(std::uint32_t id, const State& x, std::uint32_t mode) {
+    Mode& m = modes_[slot(mode)];
     const auto cx = static_cast<std::int64_t>(std::floor(x[0] * inverse_cell_));
     const auto cy = static_cast<std::int64_t>(std::floor(x[1] * inverse_cell_));
-    const std::uint64_t key = (static_cast<std::uint64_t>(mode) << 40) ^
-                              (static_cast<std::uint64_t>(cx & 0xFFFFF) << 20) ^
-                              static_cast<std::uint64_t>(cy & 0xFFFFF);
-    auto [it, fresh] = cell_of_key_.try_emplace(key, static_cast<std::uint32_t>(used_));
-    if (fresh) {
-      if (used_ == cells_.size()) cells_.emplace_back();
-      ++used_;
-    }
-    cells_[it->second].push_back(id);
-    ++size_;
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+    auto [it, fresh] = m.cell_of_key.try_emplace(key, static_cast<std::uint32_t>(m.cells.size()));
+    if (fresh) m.cells.emplace_back();
+    m.cells[it->second].push_back(id);
+    ++m.count;
+    if (m.active) ++size_;
   }
 
   std::size_t size() const { return size_; }
 
   template <class S>
   std::uint32_t select(Rng& rng, S&) {
-    const auto& cell = cells_[rng.below(used_)];
+    std::uint32_t s;
+    do {
+      s = active_[active_.size() > 1 ? rng.below(active_.size()) : 0];
+    } while (modes_[s].count == 0);
+    const Mode& m = modes_[s];
+    const auto& cell = m.cells[rng.below(m.cells.size())];
     return cell[rng.below(cell.size())];
   }
 
  private:
+  struct Mode {
+    std::unordered_map<std::uint64_t, std::uint32_t> cell_of_key;
+    std::vector<std::vector<std::uint32_t>> cells;
+    std::size_t count = 0;
+    bool active = false;
+  };
+
+  std::uint32_t slot(std::uint32_t mode) {
+    auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
+    if (fresh) modes_.emplace_back();
+    return it->second;
+  }
+
   double inverse_cell_;
-  std::unordered_map<std::uint64_t, std::uint32_t> cell_of_key_;
-  std::vector<std::vector<std::uint32_t>> cells_;  ///< reused across clear()
-  std::size_t used_ = 0;
+  std::vector<Mode> modes_;
+  std::unordered_map<std::uint32_t, std::uint32_t> slot_of_mode_;
+  std::vector<std::uint32_t> active_;
   std::size_t size_ = 0;
 };
 

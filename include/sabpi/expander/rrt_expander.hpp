@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// RRT-style node selection for the Explore step (LaValle and Kuffner, "Randomized
-/// kinodynamic planning", 2001): sample a state, expand the nearest node of the subtree.
+/// kinodynamic planning", 2001): sample a state, expand the nearest node.
 
 #include <cstdint>
 #include <unordered_map>
@@ -27,16 +27,21 @@ struct DynamicsMetric {
   }
 };
 
-/// \brief RRT in the hybrid belief space: pick one of the subtree's discrete modes (its
-/// distinct beliefs) uniformly, sample a state, expand that mode's node nearest to it under
-/// the dynamics' metric.
+/// \brief One RRT per discrete mode of the hybrid belief space, grown where the selected
+/// policy subtree reaches.
+///
+/// A mode is a discrete state of the hybrid belief space: one belief and one set of
+/// occupied regions. Each mode keeps its own spatial index across iterations; an iteration
+/// activates the modes its policy subtree reaches, and `select` picks an active mode
+/// uniformly, samples a state and returns that mode's node nearest to it.
 ///
 /// Why per mode: the Voronoi bias of RRT only means something among nodes that differ in
-/// the continuous state alone. Across beliefs, the nodes of a young branch (say, after the
-/// correct key was observed) would lose every nearest-neighbour contest to the older
-/// branch's nodes spread over the workspace, and never grow (docs/semantics.md).
-/// Outcome siblings can share a state and a belief only if their observations say nothing;
-/// ties between equal states go to the first added.
+/// the continuous state alone. Pooled across beliefs, a young branch (after the correct key
+/// was observed, say) would lose every nearest-neighbour contest to the old branch's nodes
+/// spread over the workspace and never grow; and grown only from the one chain the subtree
+/// selects, a mode would restart its tree every iteration (docs/semantics.md). Any node of
+/// a mode is a valid start for the rest of the task from that discrete state, whatever path
+/// led to it, so its value reaches the root through its own ancestors.
 template <Dynamics D>
 class RrtExpander {
  public:
@@ -45,31 +50,50 @@ class RrtExpander {
 
   explicit RrtExpander(const D& dynamics) : metric_{&dynamics} {}
 
-  void clear() {
-    for (std::size_t i = 0; i < used_; ++i) modes_[i].index.clear();
+  /// Forgets every mode (a new solve).
+  void reset() {
+    modes_.clear();
     slot_of_mode_.clear();
-    used_ = 0;
+    active_.clear();
     size_ = 0;
   }
 
-  void add(std::uint32_t id, const State& x, std::uint32_t mode) {
-    auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(used_));
-    if (fresh) {
-      if (used_ == modes_.size()) modes_.push_back({Index(metric_), {}});
-      modes_[used_].ids.clear();
-      ++used_;
-    }
-    Mode& m = modes_[it->second];
-    m.index.insert(x, static_cast<std::uint32_t>(m.ids.size()));
-    m.ids.push_back(id);
-    ++size_;
+  /// Deactivates every mode (a new subtree is selected).
+  void clear() {
+    for (std::uint32_t s : active_) modes_[s].active = false;
+    active_.clear();
+    size_ = 0;
   }
 
+  /// Makes `mode` one the next selections may grow.
+  void activate(std::uint32_t mode) {
+    const std::uint32_t s = slot(mode);
+    if (modes_[s].active) return;
+    modes_[s].active = true;
+    active_.push_back(s);
+    size_ += modes_[s].ids.size();
+  }
+
+  /// A node of `mode` at state x joins that mode's tree for good.
+  void add(std::uint32_t id, const State& x, std::uint32_t mode) {
+    const std::uint32_t s = slot(mode);
+    Mode& m = modes_[s];
+    m.index.insert(x, static_cast<std::uint32_t>(m.ids.size()));
+    m.ids.push_back(id);
+    if (m.active) ++size_;
+  }
+
+  /// Number of nodes in the active modes.
   std::size_t size() const { return size_; }
 
   template <class S>
   std::uint32_t select(Rng& rng, S& sampler) {
-    const Mode& m = modes_[used_ > 1 ? rng.below(used_) : 0];
+    // Uniform over the active modes that hold a node.
+    std::uint32_t s;
+    do {
+      s = active_[active_.size() > 1 ? rng.below(active_.size()) : 0];
+    } while (modes_[s].ids.empty());
+    const Mode& m = modes_[s];
     const State target = sampler.sample_state(rng);
     return m.ids[m.index.nearest(target)];
   }
@@ -78,12 +102,19 @@ class RrtExpander {
   struct Mode {
     Index index;
     std::vector<std::uint32_t> ids;  ///< tree node of each point in the index
+    bool active = false;
   };
 
+  std::uint32_t slot(std::uint32_t mode) {
+    auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
+    if (fresh) modes_.push_back({Index(metric_), {}, false});
+    return it->second;
+  }
+
   DynamicsMetric<D> metric_;
-  std::vector<Mode> modes_;  ///< reused across clear(): no allocation once warm
+  std::vector<Mode> modes_;
   std::unordered_map<std::uint32_t, std::uint32_t> slot_of_mode_;
-  std::size_t used_ = 0;
+  std::vector<std::uint32_t> active_;
   std::size_t size_ = 0;
 };
 

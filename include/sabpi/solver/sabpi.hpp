@@ -12,6 +12,8 @@
 #include <limits>
 #include <stop_token>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "sabpi/bandit/ucb_st.hpp"
@@ -84,6 +86,7 @@ struct Statistics {
   std::uint64_t zero_length = 0;        ///< propagations invalid from the first step
   std::uint64_t non_finite = 0;         ///< propagations discarded for NaN/Inf dynamics
   std::uint64_t truncated = 0;          ///< propagations stopped early by an invalid state
+  std::uint64_t skipped = 0;            ///< selected nodes that had meanwhile reached value 1
   std::uint64_t integration_steps = 0;  ///< calls to the dynamics' step
   std::size_t nodes = 0;
   std::size_t actions = 0;
@@ -113,6 +116,7 @@ struct BeliefNode {
   RegionMask occupancy;
   BeliefId belief;
   std::uint32_t outcome;  ///< observation outcome code; bit 31 set when observed
+  std::uint32_t mode;     ///< dense id of the discrete state (belief, occupancy), see SaBPI::mode
 };
 
 template <class Control>
@@ -171,7 +175,11 @@ class SaBPI {
     }
     const State& x0 = problem_.start;
     const BeliefId b0 = problem_.model.initial_belief(x0);
-    tree_.add_root({x0, problem_.model.occupancy(x0), b0, 0}, score(b0));
+    mode_of_.clear();
+    const RegionMask occ0 = problem_.model.occupancy(x0);
+    tree_.add_root({x0, occ0, b0, 0, mode(b0, occ0)}, score(b0));
+    expander_.reset();
+    if (improvable(0)) expander_.add(0, x0, 0);
   }
 
   /// One iteration of Algorithm 1: select a subtree, explore it k times. Returns false when
@@ -277,7 +285,7 @@ class SaBPI {
     ucb_.select(tree_, 0, params_.c, subtree_);
     expander_.clear();
     for (NodeId n : subtree_)
-      if (improvable(n)) expander_.add(n, tree_.node(n).data.x, tree_.node(n).data.belief);
+      if (improvable(n)) expander_.activate(tree_.node(n).data.mode);
     ++stats_.iterations;
     if (expander_.size() == 0) return any_improvable();
     for (std::size_t j = 0; j < params_.k && expander_.size() > 0; ++j) {
@@ -287,6 +295,17 @@ class SaBPI {
       if ((j & 31U) == 31U && std::chrono::steady_clock::now() >= deadline) break;
     }
     return true;
+  }
+
+  /// The unit of one RRT: a discrete state (belief, occupied regions). Its nodes may come
+  /// from different paths; each is a valid start for the rest of the task from that state,
+  /// and its value reaches the root through its own ancestors. (Keying modes also by the
+  /// latest observation node, so that one tree serves one branch only, fragmented the trees
+  /// and measured far worse on Door-Key: docs/semantics.md.)
+  std::uint32_t mode(BeliefId b, RegionMask occupancy) {
+    const auto [it, fresh] =
+        mode_of_.try_emplace(ModeKey{b, occupancy}, static_cast<std::uint32_t>(mode_of_.size()));
+    return it->second;
   }
 
   /// A leaf's value: its accepted mass, ties broken by task progress when the model has it.
@@ -315,6 +334,10 @@ class SaBPI {
   /// action with one child per outcome, back the values up.
   void explore_once() {
     const NodeId n = expander_.select(rng_, sampler_);
+    if (!improvable(n)) {  // its value reached 1 since it joined its mode
+      ++stats_.skipped;
+      return;
+    }
     const Control u = sampler_.sample_control(rng_);
     const double t = sampler_.sample_duration(rng_, params_.t_prop);
     const auto max_steps =
@@ -360,14 +383,20 @@ class SaBPI {
     if (observations != 0) {
       model.after_observations(b, observations, outcomes_);
       for (const auto& o : outcomes_)
-        tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit}, o.probability,
-                          score(o.belief));
+        tree_.add_outcome(
+            a, {x, occupancy, o.belief, o.code | observed_bit, mode(o.belief, occupancy)},
+            o.probability, score(o.belief));
     } else {
-      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, score(b));
+      tree_.add_outcome(a, {x, occupancy, b, 0, mode(b, occupancy)}, 1.0, score(b));
     }
     tree_.backup(a);
-    for (auto c = first; c < tree_.num_nodes(); ++c)
-      if (improvable(c)) expander_.add(c, x, tree_.node(c).data.belief);
+    // New nodes join the subtree being grown; a guard starts a new mode.
+    for (auto c = first; c < tree_.num_nodes(); ++c) {
+      if (!improvable(c)) continue;
+      const std::uint32_t m = tree_.node(c).data.mode;
+      expander_.add(c, x, m);
+      expander_.activate(m);
+    }
   }
 
   typename PolicyType::Node make_policy_node(NodeId id, PolicyType& out) const {
@@ -398,6 +427,18 @@ class SaBPI {
   Statistics stats_;
   std::vector<NodeId> subtree_;
   std::vector<ObservationOutcome> outcomes_;
+  struct ModeKey {
+    BeliefId belief;
+    RegionMask occupancy;
+    friend bool operator==(const ModeKey&, const ModeKey&) = default;
+  };
+  struct ModeKeyHash {
+    std::size_t operator()(const ModeKey& k) const {
+      const std::uint64_t h = std::uint64_t{k.belief} * 0x9e3779b97f4a7c15ULL;
+      return std::hash<std::uint64_t>{}(h ^ (k.occupancy + 0x632be59bd9b4e019ULL + (h >> 7)));
+    }
+  };
+  std::unordered_map<ModeKey, std::uint32_t, ModeKeyHash> mode_of_;
   std::size_t node_cap_ = std::numeric_limits<std::size_t>::max();
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };
