@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sabpi/automaton/explicit_dfa.hpp"
 #include "sabpi/belief/environment.hpp"
 #include "sabpi/belief/po_hmm.hpp"
 #include "sabpi/belief/propositions.hpp"
@@ -85,6 +86,12 @@ Problem<DoorKeyDynamics, DoorKeyModel<A>> door_key(A automaton, const DoorKeyPar
           Eigen::Vector2d(1, 1),
           Eigen::Vector2d(0, 0),
           Eigen::Vector2d(10, 10)};
+}
+
+/// Door-Key with the minimal DFA of `door_key_task`.
+inline Problem<DoorKeyDynamics, DoorKeyModel<ExplicitDfa>> door_key(
+    const DoorKeyParams& params = {}) {
+  return door_key(ExplicitDfa::from_ltlf(door_key_task), params);
 }
 
 }  // namespace sabpi
