@@ -5,4 +5,26 @@
 /// A hand-written list, one include per public header; internals under `sabpi/detail/` are
 /// never listed. Every header listed here also compiles on its own (tests/quality).
 
+#include <sabpi/automaton/explicit_dfa.hpp>
+#include <sabpi/automaton/atom_binding.hpp>
+#include <sabpi/bandit/ucb_st.hpp>
+#include <sabpi/belief/environment.hpp>
+#include <sabpi/belief/po_hmm.hpp>
+#include <sabpi/belief/propositions.hpp>
+#include <sabpi/benchmarks/door_key.hpp>
 #include <sabpi/concepts/concepts.hpp>
+#include <sabpi/core/validation.hpp>
+#include <sabpi/dynamics/dynamics.hpp>
+#include <sabpi/evaluation/monte_carlo.hpp>
+#include <sabpi/expander/est_expander.hpp>
+#include <sabpi/expander/rrt_expander.hpp>
+#include <sabpi/geometry/angles.hpp>
+#include <sabpi/geometry/region.hpp>
+#include <sabpi/ltlf/ltlf.hpp>
+#include <sabpi/policy/policy.hpp>
+#include <sabpi/problem/problem.hpp>
+#include <sabpi/random/rng.hpp>
+#include <sabpi/sampler/uniform_sampler.hpp>
+#include <sabpi/solver/sabpi.hpp>
+#include <sabpi/spatial/spatial.hpp>
+#include <sabpi/tree/and_or_tree.hpp>
