@@ -5,13 +5,22 @@
 //   BM_Workload_*     rebuild from n points, then 1000 x (query + 2 inserts): one planner
 //                     iteration (the rebuild is inside the timed loop: the planner pays it).
 //   BM_QueryInsert_*  the same 1000 x (query + 2 inserts) without the rebuild (timer paused).
-//   BM_Build_*        the rebuild alone.
+//   BM_Build_*        the rebuild alone (build(); nanoflann: a new adaptor over the cloud).
+//   BM_InsertAll_*    the rebuild by clear() and n single inserts.
 //   BM_Query_*        pure queries on a static set.
 // Counters: queries/s (rate), points (n). Points uniform in [-1, 1]^4 (Euclidean) or in
 // [0, 10]^2 x [-pi, pi] x [-1, 1] (SE(2) x R, OMPL's compound car metric).
 
 #include <benchmark/benchmark.h>
+// nanoflann 1.4.3 copies a tree whose root box is unset: a false -Wmaybe-uninitialized.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <nanoflann.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 #include <Eigen/Core>
 #include <cmath>
@@ -149,6 +158,24 @@ void BM_Build(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(n);
 }
 
+/// The rebuild by single inserts after clear(), the way to avoid (insert_bulk or build).
+template <class Index, bool Se2r = false>
+void BM_InsertAll(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto d = make_data<typename Index::Point>(n, Se2r);
+  Index index;
+  index.reserve(n);
+  for (auto _ : state) {
+    index.clear();
+    for (const auto& [p, id] : d.initial) index.insert(p, id);
+    benchmark::ClobberMemory();
+  }
+  state.counters["points/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
+                         benchmark::Counter::kIsRate);
+  state.counters["points"] = static_cast<double>(n);
+}
+
 template <class Index, bool Se2r = false>
 void BM_Query(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
@@ -226,6 +253,10 @@ struct QuadBrute : sabpi::BruteForceIndex<Vec12, sabpi::EuclideanMetric<Vec12>> 
 void sizes(benchmark::internal::Benchmark* b) {
   b->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMicrosecond);
 }
+/// A fixed iteration count: the paused rebuild would otherwise dominate the wall time.
+void sizes_paused(benchmark::internal::Benchmark* b) {
+  b->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMicrosecond)->Iterations(30);
+}
 void sizes_brute(benchmark::internal::Benchmark* b) {
   b->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMicrosecond)->MinTime(0.2);
 }
@@ -239,13 +270,14 @@ BENCHMARK(BM_Workload<SpatialSe2r, true>)->Apply(sizes);
 BENCHMARK(BM_Workload<BruteSe2r, true>)->Apply(sizes_brute);
 BENCHMARK(BM_Workload<QuadSpatial>)->Apply(sizes);
 
-BENCHMARK(BM_QueryInsert<Spatial4>)->Apply(sizes);
-BENCHMARK(BM_QueryInsert<NanoIndex>)->Apply(sizes);
-BENCHMARK(BM_QueryInsert<SpatialSe2r, true>)->Apply(sizes);
+BENCHMARK(BM_QueryInsert<Spatial4>)->Apply(sizes_paused);
+BENCHMARK(BM_QueryInsert<NanoIndex>)->Apply(sizes_paused);
+BENCHMARK(BM_QueryInsert<SpatialSe2r, true>)->Apply(sizes_paused);
 
 BENCHMARK(BM_Build<Spatial4>)->Apply(sizes);
 BENCHMARK(BM_Build<NanoIndex>)->Apply(sizes);
 BENCHMARK(BM_Build<SpatialSe2r, true>)->Apply(sizes);
+BENCHMARK(BM_InsertAll<Spatial4>)->Apply(sizes);
 
 BENCHMARK(BM_Query<Spatial4>)->Apply(sizes);
 BENCHMARK(BM_Query<NanoIndex>)->Apply(sizes);
