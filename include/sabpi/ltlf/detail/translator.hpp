@@ -4,16 +4,18 @@
 ///
 /// A DFA state is a pair (psi, acc): psi is the obligation on the rest of the trace, read on
 /// non-empty continuations, and acc says whether the trace read so far satisfies the formula.
-/// One step unfolds psi into its next normal form (literals of the current letter, X / WX
-/// obligations on the rest); the letter's atoms are substituted one at a time in atom order,
-/// which yields a decision diagram per state whose leaves are the residues r. The successor on
-/// a path is (prog(r), last(r)): prog(r) drops the X / WX wrappers, last(r) is r at the last
-/// position (X false, WX true). This is the progression of Bacchus and Kabanza (AIJ 2000) with
-/// the end-of-trace check of LTLf (De Giacomo and Vardi, IJCAI 2013).
+/// Reading a letter turns psi into a residue (P, L): P the obligation on the rest, L whether psi
+/// holds if the trace ends at this letter (X false, WX true). The residue as a function of the
+/// letter is a decision diagram over the atoms, built compositionally from the next normal form
+/// (a U b == b | (a & X(a U b)), a R b == b & (a | WX(a R b))) with apply on diagrams, so that
+/// no letter is enumerated; the successor is the state (P, L). This is the progression of
+/// Bacchus and Kabanza (AIJ 2000) with the end-of-trace check of LTLf (De Giacomo and Vardi,
+/// IJCAI 2013), made symbolic in the letters as in Spot's and lydia's BDD-based constructions.
 ///
-/// Successor obligations are kept in canonical DNF over the temporal subformulas (they are
-/// monotone there, so the absorbed DNF is unique), which bounds the number of states. The
-/// state space is then minimised by Moore's partition refinement on the decision diagrams.
+/// Obligations are kept in canonical DNF over the temporal subformulas (they are monotone
+/// there), with absorption and a sound syntactic implication test (b |= a U b, a R b |= b, ...),
+/// which bounds the number of states and keeps semantically equal ones mostly merged. The state
+/// space is then minimised by Moore's partition refinement on the decision diagrams.
 
 #include <algorithm>
 #include <cstddef>
@@ -158,6 +160,8 @@ class Translator {
     }
     for (std::size_t i = 0; i < atoms_.size(); ++i) atom_index_.emplace(atoms_[i], Id(i));
     root_ = canonical(nnf(formula, true));
+    false_leaf_ = sabpi::detail::dd_leaf(residue(FormulaStore::ff, false));
+    true_leaf_ = sabpi::detail::dd_leaf(residue(FormulaStore::tt, true));
   }
 
   sabpi::detail::DfaData run() {
@@ -167,7 +171,7 @@ class Translator {
     const std::uint32_t init_true = state_of(root_, true);
     while (explored_ < formulas_.size()) {
       const std::uint32_t s = static_cast<std::uint32_t>(explored_++);
-      roots_.push_back(build(xnf(formulas_[s])));
+      roots_.push_back(transitions(step(formulas_[s])));
     }
     const std::vector<std::uint32_t> cls = minimise();
     const std::size_t n_false = reachable_classes(cls, init_false).size();
@@ -235,119 +239,96 @@ class Translator {
   }
 
   // ---- one step ---------------------------------------------------------------------------
-  template <class T>
-  static T* lookup(std::vector<T>& memo, Id f, T none) {
-    if (memo.size() <= f) memo.resize(std::size_t{f} + 1, none);
-    return &memo[f];
+  // A residue is what a formula leaves once the current letter is known: the obligation P on
+  // the rest of the trace (canonical) and L, whether the formula holds if the trace ends here.
+  // Residues combine componentwise: (P1, L1) & (P2, L2) == (P1 & P2, L1 & L2), the same for |.
+  std::uint32_t residue(Id obligation, bool last) {
+    const std::uint64_t key = (std::uint64_t{obligation} << 1) | (last ? 1u : 0u);
+    auto [it, inserted] =
+        residue_ids_.try_emplace(key, static_cast<std::uint32_t>(residues_.size()));
+    if (inserted) residues_.emplace_back(obligation, last);
+    return it->second;
   }
 
-  // Next normal form: a U b == b | (a & X(a U b)), a R b == b & (a | WX(a R b)).
-  Id xnf(Id f) {
-    if (Id* m = lookup(xnf_memo_, f, no_atom); *m != no_atom) return *m;
-    const NNode n = store_.node(f);
-    Id out = f;
-    switch (n.op) {
-      case NOp::until:
-        out = store_.disj({xnf(n.kids[1]), store_.conj({xnf(n.kids[0]), store_.next(f)})});
-        break;
-      case NOp::release:
-        out = store_.conj({xnf(n.kids[1]), store_.disj({xnf(n.kids[0]), store_.wnext(f)})});
-        break;
-      case NOp::conj:
-      case NOp::disj: {
-        std::vector<Id> kids;
-        for (Id k : n.kids) kids.push_back(xnf(k));
-        out = n.op == NOp::conj ? store_.conj(std::move(kids)) : store_.disj(std::move(kids));
-        break;
-      }
-      default:
-        break;
+  sabpi::detail::DdRef residue_leaf(Id obligation, bool last) {
+    return sabpi::detail::dd_leaf(residue(canonical(obligation), last));
+  }
+
+  // u & v (conj) or u | v on diagrams whose leaves are residues.
+  sabpi::detail::DdRef apply(bool conj, sabpi::detail::DdRef u, sabpi::detail::DdRef v) {
+    using sabpi::detail::dd_is_leaf;
+    using sabpi::detail::dd_value;
+    const sabpi::detail::DdRef zero = conj ? false_leaf_ : true_leaf_;
+    const sabpi::detail::DdRef unit = conj ? true_leaf_ : false_leaf_;
+    if (u == zero || v == zero) return zero;
+    if (u == unit || u == v) return v;
+    if (v == unit) return u;
+    if (u > v) std::swap(u, v);
+    const std::uint64_t key = (std::uint64_t{u} << 32) | v;
+    auto& memo = conj ? and_memo_ : or_memo_;
+    if (auto it = memo.find(key); it != memo.end()) return it->second;
+    sabpi::detail::DdRef out;
+    if (dd_is_leaf(u) && dd_is_leaf(v)) {
+      const auto [pu, lu] = residues_[dd_value(u)];
+      const auto [pv, lv] = residues_[dd_value(v)];
+      out = conj ? residue_leaf(store_.conj({pu, pv}), lu && lv)
+                 : residue_leaf(store_.disj({pu, pv}), lu || lv);
+    } else {
+      const std::uint32_t var = std::min(dd_is_leaf(u) ? no_atom : step_table_.node(u).var,
+                                         dd_is_leaf(v) ? no_atom : step_table_.node(v).var);
+      auto branch = [&](sabpi::detail::DdRef r, bool hi) {
+        if (dd_is_leaf(r) || step_table_.node(r).var != var) return r;
+        return hi ? step_table_.node(r).hi : step_table_.node(r).lo;
+      };
+      const sabpi::detail::DdRef lo = apply(conj, branch(u, false), branch(v, false));
+      const sabpi::detail::DdRef hi = apply(conj, branch(u, true), branch(v, true));
+      out = step_table_.make(var, lo, hi);
     }
-    *lookup(xnf_memo_, f, no_atom) = out;
+    memo.emplace(key, out);
     return out;
   }
 
-  // The smallest atom read at the current position (literals outside X / WX).
-  Id top_atom(Id f) {
-    if (Id* m = lookup(top_memo_, f, no_atom - 1); *m != no_atom - 1) return *m;
-    const NNode& n = store_.node(f);
-    Id out = no_atom;
-    if (n.op == NOp::lit || n.op == NOp::nlit) {
-      out = n.atom;
-    } else if (n.op == NOp::conj || n.op == NOp::disj) {
-      const std::vector<Id> kids = n.kids;
-      for (Id k : kids) out = std::min(out, top_atom(k));
-    }
-    *lookup(top_memo_, f, no_atom - 1) = out;
-    return out;
-  }
-
-  // f with its smallest current atom v set to `value` (v occurs in f).
-  Id cofactor(Id f, bool value) {
-    const std::uint64_t key = (std::uint64_t{f} << 1) | (value ? 1u : 0u);
-    if (auto it = cofactor_memo_.find(key); it != cofactor_memo_.end()) return it->second;
-    const Id v = top_atom(f);
+  // The formula's residue as a function of the current letter, by the next normal form
+  // a U b == b | (a & X(a U b)), a R b == b & (a | WX(a R b)).
+  sabpi::detail::DdRef step(Id f) {
+    if (auto it = step_memo_.find(f); it != step_memo_.end()) return it->second;
     const NNode n = store_.node(f);
-    Id out = f;
+    sabpi::detail::DdRef out = false_leaf_;
     switch (n.op) {
+      case NOp::ff:
+        out = false_leaf_;
+        break;
+      case NOp::tt:
+        out = true_leaf_;
+        break;
       case NOp::lit:
-        out = value ? FormulaStore::tt : FormulaStore::ff;
+        out = step_table_.make(n.atom, false_leaf_, true_leaf_);
         break;
       case NOp::nlit:
-        out = value ? FormulaStore::ff : FormulaStore::tt;
+        out = step_table_.make(n.atom, true_leaf_, false_leaf_);
         break;
-      case NOp::conj:
-      case NOp::disj: {
-        std::vector<Id> kids;
-        for (Id k : n.kids) kids.push_back(top_atom(k) == v ? cofactor(k, value) : k);
-        out = n.op == NOp::conj ? store_.conj(std::move(kids)) : store_.disj(std::move(kids));
-        break;
-      }
-      default:
-        break;
-    }
-    cofactor_memo_.emplace(key, out);
-    return out;
-  }
-
-  // A residue r (no current literal left) at the last position: X false, WX true.
-  bool last(Id r) {
-    const NNode& n = store_.node(r);
-    switch (n.op) {
-      case NOp::tt:
-      case NOp::wnext:
-        return true;
-      case NOp::conj:
-        for (Id k : n.kids) {
-          if (!last(k)) return false;
-        }
-        return true;
-      case NOp::disj:
-        for (Id k : n.kids) {
-          if (last(k)) return true;
-        }
-        return false;
-      default:
-        return false;
-    }
-  }
-
-  // A residue's obligation on the rest of the trace: the X / WX wrappers dropped.
-  Id prog(Id r) {
-    const NNode n = store_.node(r);
-    switch (n.op) {
       case NOp::next:
+        out = residue_leaf(n.kids[0], false);
+        break;
       case NOp::wnext:
-        return n.kids[0];
+        out = residue_leaf(n.kids[0], true);
+        break;
+      case NOp::until:
+        out = apply(false, step(n.kids[1]), apply(true, step(n.kids[0]), residue_leaf(f, false)));
+        break;
+      case NOp::release:
+        out = apply(true, step(n.kids[1]), apply(false, step(n.kids[0]), residue_leaf(f, true)));
+        break;
       case NOp::conj:
       case NOp::disj: {
-        std::vector<Id> kids;
-        for (Id k : n.kids) kids.push_back(prog(k));
-        return n.op == NOp::conj ? store_.conj(std::move(kids)) : store_.disj(std::move(kids));
+        const bool conj = n.op == NOp::conj;
+        out = conj ? true_leaf_ : false_leaf_;
+        for (Id k : n.kids) out = apply(conj, out, step(k));
+        break;
       }
-      default:
-        return r;
     }
+    step_memo_.emplace(f, out);
+    return out;
   }
 
   // ---- canonical DNF ----------------------------------------------------------------------
@@ -366,22 +347,88 @@ class Translator {
     return true;
   }
 
-  // Keeps the minimal terms (absorption x | (x & y) == x), in a canonical order.
-  static Dnf absorb(Dnf d) {
+  // A sound, incomplete test of x |= y (on every non-empty trace), by the rules
+  // b |= a U b, a R b |= b, monotonicity of U R X WX & |, and the cases of U at position 0.
+  bool implies(Id x, Id y) {
+    if (x == y || y == FormulaStore::tt || x == FormulaStore::ff) return true;
+    const std::uint64_t key = (std::uint64_t{x} << 32) | y;
+    if (auto it = implies_memo_.find(key); it != implies_memo_.end()) return it->second;
+    implies_memo_.emplace(key, false);  // guards against cycles; overwritten below
+    const NNode a = store_.node(x);
+    const NNode b = store_.node(y);
+    bool out = false;
+    if (b.op == NOp::conj) {
+      out = std::all_of(b.kids.begin(), b.kids.end(), [&](Id k) { return implies(x, k); });
+    } else if (a.op == NOp::disj) {
+      out = std::all_of(a.kids.begin(), a.kids.end(), [&](Id k) { return implies(k, y); });
+    } else if (a.op == NOp::conj &&
+               std::any_of(a.kids.begin(), a.kids.end(), [&](Id k) { return implies(k, y); })) {
+      out = true;
+    } else if (b.op == NOp::disj &&
+               std::any_of(b.kids.begin(), b.kids.end(), [&](Id k) { return implies(x, k); })) {
+      out = true;
+    } else if (b.op == NOp::until && implies(x, b.kids[1])) {
+      out = true;
+    } else if (a.op == NOp::release && implies(a.kids[1], y)) {
+      out = true;
+    } else if (a.op == NOp::until && implies(a.kids[0], y) && implies(a.kids[1], y)) {
+      out = true;
+    } else if (b.op == NOp::release && implies(x, b.kids[0]) && implies(x, b.kids[1])) {
+      out = true;
+    } else if ((a.op == NOp::until && b.op == NOp::until) ||
+               (a.op == NOp::release && b.op == NOp::release)) {
+      out = implies(a.kids[0], b.kids[0]) && implies(a.kids[1], b.kids[1]);
+    } else if ((a.op == NOp::next || a.op == NOp::wnext) && b.op == NOp::wnext) {
+      out = implies(a.kids[0], b.kids[0]);
+    } else if (a.op == NOp::next && b.op == NOp::next) {
+      out = implies(a.kids[0], b.kids[0]);
+    }
+    implies_memo_[key] = out;
+    return out;
+  }
+
+  // Whether term t implies term s: every conjunct of s follows from one of t.
+  bool term_implies(const Term& t, const Term& s) {
+    for (Id y : s) {
+      if (!std::any_of(t.begin(), t.end(), [&](Id x) { return implies(x, y); })) return false;
+    }
+    return true;
+  }
+
+  // Drops conjuncts implied by another conjunct (x & y == x when x |= y), one at a time so
+  // that each removal is justified by a conjunct still present.
+  Term reduce(Term t) {
+    for (std::size_t i = 0; i < t.size();) {
+      bool drop = false;
+      for (std::size_t j = 0; j < t.size() && !drop; ++j) drop = j != i && implies(t[j], t[i]);
+      if (drop) {
+        t.erase(t.begin() + std::ptrdiff_t(i));
+      } else {
+        ++i;
+      }
+    }
+    return t;
+  }
+
+  // Drops terms that imply another term (x | y == y when x |= y), in a canonical order, one at
+  // a time against the terms still present.
+  Dnf absorb(Dnf d) {
     std::sort(d.begin(), d.end(), [](const Term& a, const Term& b) {
       return a.size() != b.size() ? a.size() < b.size() : a < b;
     });
     d.erase(std::unique(d.begin(), d.end()), d.end());
-    Dnf out;
-    for (Term& t : d) {
-      bool absorbed = false;
-      for (const Term& u : out) {
-        if (std::includes(t.begin(), t.end(), u.begin(), u.end())) {
-          absorbed = true;
+    std::vector<char> gone(d.size(), 0);
+    for (std::size_t i = d.size(); i-- > 0;) {
+      for (std::size_t j = 0; j < d.size(); ++j) {
+        if (j != i && !gone[j] && term_implies(d[i], d[j])) {
+          gone[i] = 1;
           break;
         }
       }
-      if (!absorbed) out.push_back(std::move(t));
+    }
+    Dnf out;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (!gone[i]) out.push_back(std::move(d[i]));
     }
     return out;
   }
@@ -412,7 +459,7 @@ class Translator {
             for (const Term& b : d) {
               Term t;
               std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(t));
-              if (consistent(t)) product.push_back(std::move(t));
+              if (consistent(t)) product.push_back(reduce(std::move(t)));
             }
           }
           out = absorb(std::move(product));
@@ -452,19 +499,18 @@ class Translator {
     return it->second;
   }
 
-  // The decision diagram of a next-normal-form formula; leaves are states.
-  sabpi::detail::DdRef build(Id f) {
-    if (auto it = build_memo_.find(f); it != build_memo_.end()) return it->second;
-    sabpi::detail::DdRef out;
-    const Id v = top_atom(f);
-    if (v == no_atom) {
-      out = sabpi::detail::dd_leaf(state_of(canonical(prog(f)), last(f)));
-    } else {
-      const sabpi::detail::DdRef lo = build(cofactor(f, false));
-      const sabpi::detail::DdRef hi = build(cofactor(f, true));
-      out = table_.make(v, lo, hi);
+  // A state's transition diagram: its step diagram with residues replaced by states.
+  sabpi::detail::DdRef transitions(sabpi::detail::DdRef r) {
+    if (sabpi::detail::dd_is_leaf(r)) {
+      const auto [obligation, last] = residues_[sabpi::detail::dd_value(r)];
+      return sabpi::detail::dd_leaf(state_of(obligation, last));
     }
-    build_memo_.emplace(f, out);
+    if (auto it = transitions_memo_.find(r); it != transitions_memo_.end()) return it->second;
+    const sabpi::detail::DdNode node = step_table_.node(r);
+    const sabpi::detail::DdRef lo = transitions(node.lo);
+    const sabpi::detail::DdRef hi = transitions(node.hi);
+    const sabpi::detail::DdRef out = table_.make(node.var, lo, hi);
+    transitions_memo_.emplace(r, out);
     return out;
   }
 
@@ -580,12 +626,18 @@ class Translator {
     }
   };
   std::unordered_map<std::pair<const void*, bool>, Id, PairHash> nnf_memo_;
-  std::vector<Id> xnf_memo_;
-  std::vector<Id> top_memo_;
-  std::unordered_map<std::uint64_t, Id> cofactor_memo_;
+  std::vector<std::pair<Id, bool>> residues_;
+  std::unordered_map<std::uint64_t, std::uint32_t> residue_ids_;
+  sabpi::detail::DdRef false_leaf_ = 0;
+  sabpi::detail::DdRef true_leaf_ = 0;
+  sabpi::detail::DdTable step_table_;
+  std::unordered_map<std::uint64_t, sabpi::detail::DdRef> and_memo_;
+  std::unordered_map<std::uint64_t, sabpi::detail::DdRef> or_memo_;
+  std::unordered_map<Id, sabpi::detail::DdRef> step_memo_;
+  std::unordered_map<sabpi::detail::DdRef, sabpi::detail::DdRef> transitions_memo_;
   std::unordered_map<Id, Dnf> dnf_memo_;
   std::unordered_map<Id, Id> canonical_memo_;
-  std::unordered_map<Id, sabpi::detail::DdRef> build_memo_;
+  std::unordered_map<std::uint64_t, bool> implies_memo_;
 
   std::unordered_map<std::uint64_t, std::uint32_t> states_;
   std::vector<Id> formulas_;
