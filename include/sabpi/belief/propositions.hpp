@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "sabpi/automaton/atom_binding.hpp"
 #include "sabpi/concepts/concepts.hpp"
 #include "sabpi/core/validation.hpp"
 
@@ -17,8 +18,8 @@ namespace sabpi {
 ///
 /// For an automaton with named atoms (`atoms()`, e.g. an `ExplicitDfa` from a formula) the
 /// bit of proposition p is the bit of the atom named p, or 0 when the task does not mention
-/// p; an atom the problem does not declare is an error naming it. For an automaton without
-/// names, proposition i is bit i.
+/// p; an atom the problem does not declare throws `UnknownAtomError` naming it. For an automaton
+/// without names, proposition i is bit i.
 class Propositions {
  public:
   Propositions() = default;
@@ -28,18 +29,7 @@ class Propositions {
       : names_(std::move(declared)) {
     bits_.assign(names_.size(), 0);
     if constexpr (requires { automaton.atoms(); }) {
-      const auto& atoms = automaton.atoms();
-      for (std::size_t k = 0; k < atoms.size(); ++k) {
-        const auto it = std::find(names_.begin(), names_.end(), atoms[k]);
-        if (it == names_.end()) {
-          std::string list;
-          for (const auto& n : names_) list += (list.empty() ? "" : ", ") + n;
-          throw ValidationError("task atom", atoms[k],
-                                "the problem does not declare it (declared: " +
-                                    (list.empty() ? std::string("none") : list) + ")");
-        }
-        bits_[static_cast<std::size_t>(it - names_.begin())] |= Letter{1} << k;
-      }
+      bits_ = bind_atoms(automaton, names_).bits;  // throws UnknownAtomError naming the atom
     } else {
       detail::require(names_.size() <= 32, "propositions", names_.size(), "at most 32");
       for (std::size_t i = 0; i < names_.size(); ++i) bits_[i] = Letter{1} << i;
