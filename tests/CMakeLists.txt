@@ -34,6 +34,8 @@ foreach(_dir IN LISTS _children)
     continue()
   endif()
   set(_target "test_${_component}")
+  set(_scratch "${CMAKE_CURRENT_BINARY_DIR}/${_component}")
+  file(MAKE_DIRECTORY "${_scratch}")
   add_executable(${_target} ${_sources})
   target_link_libraries(${_target} PRIVATE sabpi::sabpi sabpi_doctest_main sabpi_warnings
                                            nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -45,10 +47,9 @@ foreach(_dir IN LISTS _children)
     ${_target}
     PRIVATE "SABPI_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
             "SABPI_TEST_DIR=\"${_dir}\""
-            "SABPI_TEST_BINARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\""
+            "SABPI_TEST_BINARY_DIR=\"${_scratch}\""
             "SABPI_MONA_EXECUTABLE=\"${SABPI_MONA_EXECUTABLE}\"")
-  doctest_discover_tests(${_target} TEST_PREFIX "${_component}."
-                         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  doctest_discover_tests(${_target} TEST_PREFIX "${_component}." WORKING_DIRECTORY "${_scratch}")
   # Labels "unit" and the component, set after discovery on the list the discovery script
   # defines: doctest 2.4.9's PROPERTIES cannot carry a list-valued LABELS.
   set(_labels_script "${CMAKE_CURRENT_BINARY_DIR}/${_target}_labels.cmake")
