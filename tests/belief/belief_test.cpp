@@ -286,6 +286,43 @@ TEST_SUITE("belief") {
     }
   }
 
+  TEST_CASE("a general joint prior: which of three keys is correct") {
+    // E = {key0, key1, key2} with prior (0.2, 0.3, 0.5); key region i is labelled {sample,
+    // good} iff e = i (a correlated label: exactly one region is good), and a perfect
+    // indicator sensor at key region 1 tells whether e = 1.
+    const Environment env({0.2, 0.3, 0.5}, {"key0", "key1", "key2"});
+    Model m(SampleGood{}, env, sabpi::Propositions(SampleGood{}, {"sample", "good"}));
+    const Letter sample = m.letter_of({"sample"}), good = m.letter_of({"good"});
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double x0 = 2.0 * static_cast<double>(i);
+      m.add_labeled_region("key" + std::to_string(i), box({0, 1}, {x0, 5.0}, {x0 + 1, 6.0}),
+                           [=](std::size_t e) { return sample | (e == i ? good : Letter{0}); });
+    }
+    m.add_observation_region("key1", box({0, 1}, {2.0, 5.0}, {3.0, 6.0}),
+                             sabpi::indicator_sensor(env, {1}, "key1"));
+    CHECK(m.label(1, 1) == (sample | good));
+    CHECK(m.label(1, 2) == sample);
+    const BeliefId b0 = m.initial_belief(outside);
+    // Going straight to key2: accepted iff e = 2, P = 0.5.
+    CHECK(m.accepted_mass(m.after_letter(b0, RegionMask{1} << 2)) == Approx(0.5));
+    std::vector<ObservationOutcome> out;
+    m.after_observations(b0, 1, out);
+    REQUIRE(out.size() == 2);
+    // Not key1 (P 0.7): posterior (0.2/0.7, 0, 0.5/0.7); key1 (P 0.3): certainty.
+    CHECK(outcome(out, 0).probability == Approx(0.7));
+    CHECK(m.probability(outcome(out, 0).belief, 0) == Approx(2.0 / 7.0));
+    CHECK(m.probability(outcome(out, 0).belief, 2) == Approx(5.0 / 7.0));
+    CHECK(m.belief(outcome(out, 0).belief).entries.size() == 2);
+    CHECK(m.probability(outcome(out, 1).belief, 1) == 1.0);
+    // The observation happens in key region 1: DFA first, then Z (DESIGN §2). Entering it
+    // accepts e = 1 and traps e = 0, 2, whatever is observed afterwards.
+    const BeliefId entered = m.after_letter(b0, RegionMask{1} << 1);
+    CHECK(m.accepted_mass(entered) == Approx(0.3));
+    m.after_observations(entered, 1, out);
+    CHECK(m.accepted_mass(outcome(out, 1).belief) == 1.0);
+    CHECK(m.trapped_mass(outcome(out, 0).belief) == 1.0);
+  }
+
   TEST_CASE("accepting states absorb even when the automaton leaves them") {
     const Environment env({1.0});
     sabpi::PoHmm<V2, Blink> m(Blink{}, env, sabpi::Propositions(Blink{}, {"a"}));
