@@ -5,6 +5,7 @@
 //   BM_Workload_*     rebuild from n points, then 1000 x (query + 2 inserts): one planner
 //                     iteration (the rebuild is inside the timed loop: the planner pays it).
 //   BM_QueryInsert_*  the same 1000 x (query + 2 inserts) without the rebuild (timer paused).
+//   BM_Grow_*         the RRT baseline's pattern: from one point, n x (query + insert).
 //   BM_Build_*        the rebuild alone (build(); nanoflann: a new adaptor over the cloud).
 //   BM_InsertAll_*    the rebuild by clear() and n single inserts.
 //   BM_Query_*        pure queries on a static set.
@@ -158,6 +159,34 @@ void BM_Build(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(n);
 }
 
+/// The kinodynamic RRT pattern (OMPL's control::RRT, the baseline grown from the whole tree):
+/// from one point, n iterations of one query and one insert. Counter: iterations/s.
+template <class Index, bool Se2r = false>
+void BM_Grow(benchmark::State& state) {
+  using P = typename Index::Point;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 rng(777);
+  std::vector<P> queries(n);
+  std::vector<P> points(n);
+  for (auto& q : queries) q = random_point<P>(rng, Se2r);
+  for (auto& p : points) p = random_point<P>(rng, Se2r);
+  Index index;
+  index.reserve(n + 1);
+  for (auto _ : state) {
+    state.PauseTiming();
+    index.build(std::vector<std::pair<P, std::uint32_t>>{{points[0], 0}});
+    state.ResumeTiming();
+    for (std::size_t i = 0; i < n; ++i) {
+      benchmark::DoNotOptimize(index.nearest(queries[i]));
+      index.insert(points[i], static_cast<std::uint32_t>(i + 1));
+    }
+  }
+  state.counters["iterations/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
+                         benchmark::Counter::kIsRate);
+  state.counters["points"] = static_cast<double>(n);
+}
+
 /// The rebuild by single inserts after clear(), the way to avoid (insert_bulk or build).
 template <class Index, bool Se2r = false>
 void BM_InsertAll(benchmark::State& state) {
@@ -257,6 +286,10 @@ void sizes(benchmark::internal::Benchmark* b) {
 void sizes_paused(benchmark::internal::Benchmark* b) {
   b->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMicrosecond)->Iterations(30);
 }
+/// OMPL's reference points: 10^4 iterations, and a tree of 54k vertices.
+void grow_sizes(benchmark::internal::Benchmark* b) {
+  b->Arg(10000)->Arg(54000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
+}
 void sizes_brute(benchmark::internal::Benchmark* b) {
   b->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMicrosecond)->MinTime(0.2);
 }
@@ -273,6 +306,10 @@ BENCHMARK(BM_Workload<QuadSpatial>)->Apply(sizes);
 BENCHMARK(BM_QueryInsert<Spatial4>)->Apply(sizes_paused);
 BENCHMARK(BM_QueryInsert<NanoIndex>)->Apply(sizes_paused);
 BENCHMARK(BM_QueryInsert<SpatialSe2r, true>)->Apply(sizes_paused);
+
+BENCHMARK(BM_Grow<SpatialSe2r, true>)->Apply(grow_sizes);
+BENCHMARK(BM_Grow<Spatial4>)->Apply(grow_sizes);
+BENCHMARK(BM_Grow<NanoIndex>)->Apply(grow_sizes);
 
 BENCHMARK(BM_Build<Spatial4>)->Apply(sizes);
 BENCHMARK(BM_Build<NanoIndex>)->Apply(sizes);

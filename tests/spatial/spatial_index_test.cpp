@@ -171,7 +171,7 @@ TEST_SUITE("spatial") {
     CHECK(index.num_trees() == 0);
   }
 
-  TEST_CASE("MetricRef forwards, with or without the bound") {
+  TEST_CASE("MetricRef forwards with or without the bound") {
     const Se2RMetric m{.w_xy = 2.0, .w_theta = 1.0, .w_v = 0.0};
     using Ref = sabpi::MetricRef<Se2RMetric>;
     static_assert(sabpi::BoxBoundedMetric<Ref, Vec4>);

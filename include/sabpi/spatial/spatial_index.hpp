@@ -34,15 +34,14 @@ struct SpatialIndexParams {
 
 /// \brief Exact nearest-neighbour index over points `P` under `Metric`, with inserts.
 ///
-/// With a `BoxBoundedMetric` the points live in a forest of static k-d trees of strictly
-/// decreasing sizes plus a small buffer of the newest points (the logarithmic method): an
-/// insert appends to the buffer; a full buffer is merged with every tree not larger than the
-/// points gathered so far and rebuilt as one tree, so that each point is rebuilt at most
-/// log2(n / buffer_size) times. Trees are built by `nth_element` at the median of the node's
-/// widest axis, where the width is measured by the metric itself (so ignored coordinates are
-/// never split and weights count); every node keeps the tight box of its points, and a query
-/// visits the boxes nearest first, pruning a box whose `box_distance_bound` exceeds the best
-/// distance found.
+/// With a `BoxBoundedMetric` the points live in a forest of static k-d trees of decreasing
+/// sizes plus a small buffer of the newest points (the logarithmic method): an insert appends
+/// to the buffer; a full buffer is merged with the trailing trees that are not much larger than
+/// the points gathered so far and rebuilt as one tree, so that each point is rebuilt O(log n)
+/// times. A tree node splits at about the median of its widest axis, where the width is
+/// measured by the metric itself (so ignored coordinates are never split and weights count);
+/// every node keeps the tight box of its points, and a query visits the boxes nearest first,
+/// pruning a box whose `box_distance_bound` exceeds the best distance found.
 /// Without a box bound, `if constexpr` turns the index into a linear scan (every point stays
 /// in the buffer), the same as `BruteForceIndex`.
 ///
