@@ -46,7 +46,7 @@ struct HandTree {
 }  // namespace
 
 TEST_SUITE("bandit") {
-  TEST_CASE("UCB1 at the root with N = 10, N(a1) = 9, N(a2) = 1") {
+  TEST_CASE("UCB1 at the root with N = 10 and N(a1) = 9 and N(a2) = 1") {
     HandTree h;
     h.set_visits(10, 9, 1);
     REQUIRE(h.tree.action(h.a1).q.value == Approx(0.5));
@@ -84,7 +84,7 @@ TEST_SUITE("bandit") {
     }
   }
 
-  TEST_CASE("untried actions go first when c > 0, newest first") {
+  TEST_CASE("untried actions go first when c > 0 and the newest first") {
     HandTree h;
     h.set_visits(10, 9, 1);
     const ActionId a3 = h.tree.add_action(h.root, 3);  // Q = 0 (no outcome, no backup)

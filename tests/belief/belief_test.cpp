@@ -133,7 +133,7 @@ TEST_SUITE("belief") {
     CHECK(z(0, 2, 4) == Approx(0.8));
   }
 
-  TEST_CASE("two rocks: Bayes update of one observation, then the DFA jump") {
+  TEST_CASE("two rocks: Bayes update of one observation and then the DFA jump") {
     Model m = rock_model(two_rocks());
     const BeliefId b0 = m.initial_belief(outside);
     CHECK(m.belief(b0).memory == 0);

@@ -111,7 +111,7 @@ bool within_4_se(double rate, double p, std::size_t n) {
 }  // namespace
 
 TEST_SUITE("evaluation") {
-  TEST_CASE("the door policy: exact value 0.3, and Monte-Carlo agrees") {
+  TEST_CASE("the door policy: exact value 0.3 and Monte-Carlo agrees") {
     const Robot robot;
     const Model model = door_model();
     const PolicyT policy = door_policy();

@@ -104,7 +104,7 @@ TEST_SUITE("geometry") {
     }
   }
 
-  TEST_CASE("half_ball keeps one side of its cutting plane, the plane included") {
+  TEST_CASE("half_ball keeps one side of its cutting plane and the plane itself") {
     // Unit ball at the origin, cut by the plane y = 0 (cut = 1, the second axis).
     SUBCASE("upper side, y >= 0") {
       const auto h = half_ball({0, 1}, {0.0, 0.0}, 1.0, 1, true);
@@ -129,7 +129,7 @@ TEST_SUITE("geometry") {
     }
   }
 
-  TEST_CASE("halfspace: closed, above or below") {
+  TEST_CASE("halfspace: closed above or below") {
     const auto up = halfspace(4, 0.0);
     const auto down = halfspace(4, 0.0, false);
     V5 x = V5::Zero();
@@ -143,7 +143,7 @@ TEST_SUITE("geometry") {
     CHECK_FALSE(down.contains(x));
   }
 
-  TEST_CASE("Region: | concatenates clauses, & is the cross product of clauses") {
+  TEST_CASE("Region: | concatenates clauses and & is the cross product of clauses") {
     // Four unit boxes on a line at x in [0,1], [2,3], [4,5], [6,7] (y in [0, 1]), and a slab
     // y in [0.5, 1] that cuts each of them in half.
     const Region a = box({0, 1}, {0.0, 0.0}, {1.0, 1.0});
@@ -200,7 +200,7 @@ TEST_SUITE("geometry") {
     }
   }
 
-  TEST_CASE("typed compositions: &, |, ! and their types") {
+  TEST_CASE("typed compositions & | ! and their types") {
     const auto a = box({0, 1}, {0.0, 0.0}, {2.0, 2.0});
     const auto b = ball({0, 1}, {2.0, 2.0}, 1.0);
     const auto right = sabpi::predicate([](const auto& x) { return x[0] > 1.0; });

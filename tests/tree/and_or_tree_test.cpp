@@ -40,7 +40,7 @@ struct HandTree {
 }  // namespace
 
 TEST_SUITE("tree") {
-  TEST_CASE("Score: lexicographic, value first, then tie") {
+  TEST_CASE("Score: lexicographic with value first and tie second") {
     CHECK(Score{0.6, -10}.beats(Score{0.5, 10}));
     CHECK(Score{0.5, 1}.beats(Score{0.5, 0}));
     CHECK_FALSE(Score{0.5, 0}.beats(Score{0.5, 0}));  // strict
@@ -50,7 +50,7 @@ TEST_SUITE("tree") {
     CHECK_FALSE(Score{0.5, 1} == Score{0.5, 2});
   }
 
-  TEST_CASE("hand-built tree, expectation backup") {
+  TEST_CASE("hand-built tree with the expectation backup") {
     HandTree<sabpi::ExpectationBackup> h;
     auto& t = h.tree;
     // Q(a1) = 1 * 0.5; Q(a2) = 0.3 * 1.0 + 0.7 * 0.2 = 0.44; V(root) = max(0, 0.5, 0.44).
@@ -151,7 +151,7 @@ TEST_SUITE("tree") {
     }
   }
 
-  TEST_CASE("hand-built tree, worst-case backup") {
+  TEST_CASE("hand-built tree with the worst-case backup") {
     HandTree<sabpi::WorstCaseBackup> h;
     auto& t = h.tree;
     // Q(a2) = min(1.0, 0.2) = 0.2, weights ignored; V(root) = max(0, 0.5, 0.2) = 0.5.
@@ -185,7 +185,7 @@ TEST_SUITE("tree") {
     }
   }
 
-  TEST_CASE("the tie-breaker picks among equal values, never changes the value") {
+  TEST_CASE("the tie-breaker picks among equal values and never changes the value") {
     // a_near: one child {0.5, -1}; a_far: children 0.5 / 0.5 of {0.5, -2} and {0.5, -4}, so
     // Q(a_far) = {0.5, -3}. Both are worth 0.5; a_near makes more progress.
     sabpi::AndOrTree<int, int> t;
