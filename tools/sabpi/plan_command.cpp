@@ -1,0 +1,337 @@
+// `sabpi plan`: solve one benchmark instance with SaBPI and report the policy's exact value,
+// optionally checked by Monte-Carlo execution and exported as JSON (docs/policy-json.md).
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <csignal>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stop_token>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <sabpi/automaton/explicit_dfa.hpp>
+#include <sabpi/benchmarks/door_key.hpp>
+#include <sabpi/core/validation.hpp>
+#include <sabpi/evaluation/monte_carlo.hpp>
+#include <sabpi/io/policy_json.hpp>
+#include <sabpi/ltlf/ltlf.hpp>
+#include <sabpi/random/rng.hpp>
+#include <sabpi/solver/sabpi.hpp>
+
+#include "command_registry.hpp"
+#include "progress.hpp"
+
+namespace {
+
+/// The time limit when neither --iterations nor --time is given.
+constexpr double default_seconds = 10.0;
+
+struct PlanOptions {
+  std::string env;
+  std::uint64_t seed = 1;
+  std::optional<std::uint64_t> iterations;
+  std::optional<double> seconds;
+  sabpi::SolverParams params;
+  double target = 1.0;
+  std::size_t evaluate = 0;  // Monte-Carlo runs; 0: no evaluation
+  std::optional<std::size_t> max_nodes;
+  std::optional<std::size_t> max_megabytes;
+  std::string report = "text";
+  std::string policy_json;
+  bool quiet = false;
+};
+
+// SIGINT during a solve asks the solver to stop after the current iteration (the anytime
+// result is still reported); a second SIGINT terminates as usual.
+volatile std::sig_atomic_t interrupted = 0;
+
+extern "C" void on_interrupt(int) {
+  interrupted = 1;
+  std::signal(SIGINT, SIG_DFL);
+}
+
+class InterruptGuard {
+ public:
+  InterruptGuard() : previous_(std::signal(SIGINT, on_interrupt)) { interrupted = 0; }
+  ~InterruptGuard() { std::signal(SIGINT, previous_ == SIG_ERR ? SIG_DFL : previous_); }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
+// A ValidationError of SolverParams ("params.t_prop = ...: reason") in terms of the option
+// the user typed ("--t-prop = ...: reason").
+sabpi::cli::UsageError as_usage_error(const sabpi::ValidationError& e) {
+  std::string option = e.field();
+  if (option.rfind("params.", 0) == 0) {
+    option = "--" + option.substr(7);
+    std::replace(option.begin(), option.end(), '_', '-');
+  }
+  std::string message = e.what();
+  if (message.rfind(e.field(), 0) == 0) message = option + message.substr(e.field().size());
+  return sabpi::cli::UsageError(message);
+}
+
+// An integer option's check: decimal digits only. CLI11 2.1 wraps "-1" around and saturates
+// an overflow in an unsigned option; both are errors here.
+CLI::Validator at_least(std::uint64_t min) {
+  return CLI::Validator(
+      [min](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = s.data() + s.size();
+        const auto [ptr, ec] = std::from_chars(s.data(), end, v);
+        if (s.empty() || s[0] == '-' || ec != std::errc() || ptr != end || v < min)
+          return "must be an integer >= " + std::to_string(min) + ", got " + s;
+        return {};
+      },
+      "INT>=" + std::to_string(min));
+}
+
+std::string number(double x, int precision = 6) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << x;
+  return s.str();
+}
+
+/// Solves `problem` as the options say, prints the report, writes the policy file.
+template <class D, class M>
+int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
+  std::optional<sabpi::SaBPI<D, M>> solver;
+  try {
+    solver.emplace(std::move(problem), opt.params);
+  } catch (const sabpi::ValidationError& e) {
+    if (e.field().rfind("params.", 0) == 0) throw as_usage_error(e);
+    throw;  // the built-in problem itself is invalid: a bug, status 1
+  }
+
+  // Open the policy file before solving, so that a bad path fails in a second, not after
+  // the whole time budget.
+  std::ofstream policy_file;
+  if (!opt.policy_json.empty()) {
+    policy_file.open(opt.policy_json, std::ios::out | std::ios::trunc);
+    if (!policy_file)
+      throw std::runtime_error("cannot write the policy file '" + opt.policy_json +
+                               "': " + std::strerror(errno));
+  }
+
+  sabpi::Limits limits;
+  if (opt.iterations) limits.iterations = *opt.iterations;
+  if (opt.seconds) limits.seconds = *opt.seconds;
+  if (!opt.iterations && !opt.seconds) limits.seconds = default_seconds;
+  limits.target_value = opt.target;
+  if (opt.max_nodes) limits.max_nodes = *opt.max_nodes;
+  if (opt.max_megabytes)
+    limits.max_bytes = *opt.max_megabytes > std::numeric_limits<std::size_t>::max() >> 20
+                           ? std::numeric_limits<std::size_t>::max()
+                           : *opt.max_megabytes << 20;
+  std::stop_source stop;
+  limits.stop = stop.get_token();
+
+  sabpi::SolveResult result{};
+  {
+    InterruptGuard guard;
+    sabpi::cli::ProgressLine line(!opt.quiet);
+    result = solver->solve(limits, [&](const sabpi::Progress& p) {
+      line.update(p.iteration, p.nodes, p.value, p.seconds);
+      if (interrupted) stop.request_stop();
+    });
+    line.finish();
+  }
+
+  const auto policy = solver->policy();
+  std::optional<sabpi::MonteCarloResult> mc;
+  if (opt.evaluate > 0) {
+    // A stream of its own, derived from the seed: the planner's stream is untouched.
+    const sabpi::Rng rng(opt.seed ^ 0x6d6f6e7465636172ULL);
+    mc = sabpi::evaluate_policy(solver->problem().dynamics, solver->problem().model, policy,
+                                opt.evaluate, rng);
+  }
+
+  bool policy_written = true;
+  if (policy_file.is_open()) {
+    sabpi::write_policy_json(policy_file, policy, solver->problem().model);
+    policy_file.close();
+    policy_written = !policy_file.fail();
+  }
+
+  const auto& stats = result.statistics;
+  if (opt.report == "json") {
+    nlohmann::ordered_json j;
+    j["env"] = opt.env;
+    j["algorithm"] = "sabpi";
+    j["seed"] = opt.seed;
+    j["value"] = result.value;
+    j["iterations"] = stats.iterations;
+    j["nodes"] = stats.nodes;
+    j["seconds"] = result.seconds;
+    j["stop_reason"] = sabpi::to_string(result.reason);
+    j["k"] = opt.params.k;
+    j["c"] = opt.params.c;
+    j["t_prop"] = opt.params.t_prop;
+    j["dt"] = opt.params.dt;
+    j["target"] = opt.target;
+    j["iteration_limit"] = limits.iterations == std::numeric_limits<std::uint64_t>::max()
+                               ? nlohmann::ordered_json(nullptr)
+                               : nlohmann::ordered_json(limits.iterations);
+    j["time_limit"] = std::isfinite(limits.seconds) ? nlohmann::ordered_json(limits.seconds)
+                                                    : nlohmann::ordered_json(nullptr);
+    j["expansions"] = stats.expansions;
+    j["actions"] = stats.actions;
+    j["beliefs"] = stats.beliefs;
+    j["bytes"] = stats.bytes;
+    j["policy_nodes"] = policy.size();
+    j["policy_branch_points"] = policy.num_branch_points();
+    if (mc) {
+      j["mc_runs"] = mc->runs;
+      j["mc_success"] = mc->success_rate;
+      j["mc_stderr"] = mc->standard_error;
+      j["mc_mismatches"] = mc->mismatches;
+    }
+    if (!opt.policy_json.empty()) j["policy_json"] = opt.policy_json;
+    std::cout << j.dump() << '\n';
+  } else {
+    const auto& p = opt.params;
+    std::cout << "env          " << opt.env << '\n'
+              << "algorithm    sabpi (seed " << opt.seed << ", k " << p.k << ", c " << number(p.c)
+              << ", t_prop " << number(p.t_prop) << ", dt " << number(p.dt) << ")\n"
+              << "value        " << number(result.value, 9)
+              << " (exact success probability of the policy under the model)\n"
+              << "iterations   " << stats.iterations << '\n'
+              << "nodes        " << stats.nodes << " (policy: " << policy.size() << " nodes, "
+              << policy.num_branch_points() << " branch points)\n"
+              << "seconds      " << number(result.seconds, 4) << '\n'
+              << "stop reason  " << sabpi::to_string(result.reason) << '\n';
+    if (mc) {
+      std::cout << "monte carlo  " << number(mc->success_rate) << " +- "
+                << number(mc->standard_error, 3) << " (" << mc->runs << " runs, " << mc->mismatches
+                << " mismatches)\n";
+    }
+    if (!opt.policy_json.empty()) std::cout << "policy       " << opt.policy_json << '\n';
+  }
+  std::cout.flush();
+
+  int status = std::cout ? sabpi::cli::exit_success : sabpi::cli::exit_failure;
+  if (!policy_written) {
+    std::cerr << "sabpi plan: error: could not write the policy file '" << opt.policy_json << "'\n";
+    status = sabpi::cli::exit_failure;
+  }
+  if (mc && mc->mismatches > 0) {
+    std::cerr << "sabpi plan: error: " << mc->mismatches << " of " << mc->runs
+              << " Monte-Carlo runs left the policy (execution and model disagree)\n";
+    status = sabpi::cli::exit_failure;
+  }
+  return status;
+}
+
+/// One benchmark: its name, a line for --help, and what builds its problem and runs it.
+struct EnvEntry {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(const PlanOptions&);
+};
+
+// Adding a benchmark is one line here: build its problem, hand it to run_plan.
+constexpr std::array environments{
+    EnvEntry{"door-key", "2-D single integrator, 3 keys, (!door U correctkey) & F door",
+             [](const PlanOptions& o) {
+               return run_plan(sabpi::door_key(sabpi::ExplicitDfa::from_ltlf(sabpi::door_key_task)),
+                               o);
+             }},
+};
+
+std::vector<std::string> environment_names() {
+  std::vector<std::string> names;
+  for (const EnvEntry& e : environments) names.emplace_back(e.name);
+  return names;
+}
+
+}  // namespace
+
+SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
+  std::string env_help = "the benchmark to solve:";
+  for (const EnvEntry& e : environments)
+    env_help += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
+  auto* cmd = parent.add_subcommand(
+      "plan",
+      "Solve a benchmark with SaBPI and report the exact success probability of the policy. "
+      "Progress goes to stderr, the report alone to stdout. Ctrl-C stops the solve after the "
+      "current iteration and reports the policy so far.");
+  auto opt = std::make_shared<PlanOptions>();
+  const sabpi::SolverParams defaults;
+  const CLI::Validator finite_non_negative(
+      [](std::string& s) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(s, v) || !std::isfinite(v) || v < 0)
+          return "must be a finite number >= 0, got " + s;
+        return {};
+      },
+      "SECONDS>=0");
+
+  cmd->add_option("--env", opt->env, env_help)
+      ->required()
+      ->check(CLI::IsMember(environment_names()));
+  cmd->add_option("--seed", opt->seed, "seed of the planner (and of --evaluate)")
+      ->check(at_least(0))
+      ->capture_default_str();
+  cmd->add_option("--iterations", opt->iterations,
+                  "stop after this many iterations (with --time: whichever comes first)")
+      ->check(at_least(0));
+  cmd->add_option("--time", opt->seconds,
+                  "stop after this many seconds (default " + number(default_seconds) +
+                      " when --iterations is not given either)")
+      ->check(finite_non_negative);
+  cmd->add_option("--k", opt->params.k, "Explore steps per selected subtree")
+      ->check(at_least(0))
+      ->default_str(std::to_string(defaults.k));
+  cmd->add_option("--c", opt->params.c, "UCB-ST exploration constant")
+      ->default_str(number(defaults.c));
+  cmd->add_option("--t-prop", opt->params.t_prop, "longest duration of one control, seconds")
+      ->default_str(number(defaults.t_prop));
+  cmd->add_option("--dt", opt->params.dt, "integration step, seconds")
+      ->default_str(number(defaults.dt));
+  cmd->add_option("--target", opt->target, "stop once the value reaches this")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--evaluate", opt->evaluate,
+                  "check the policy by this many Monte-Carlo executions; status 1 if any "
+                  "leaves the policy")
+      ->check(at_least(1));
+  cmd->add_option("--max-nodes", opt->max_nodes, "stop once the tree has this many nodes")
+      ->check(at_least(1));
+  cmd->add_option("--max-memory", opt->max_megabytes,
+                  "stop once the tree and beliefs take this many MiB")
+      ->check(at_least(1));
+  cmd->add_option("--report", opt->report, "text: a few lines; json: one JSON object")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  cmd->add_option("--policy-json", opt->policy_json,
+                  "write the policy to this file (docs/policy-json.md)");
+  cmd->add_flag("--quiet,-q", opt->quiet, "no progress line on stderr");
+
+  return [opt] {
+    opt->params.seed = opt->seed;
+    try {
+      opt->params.validate();
+    } catch (const sabpi::ValidationError& e) {
+      throw as_usage_error(e);
+    }
+    for (const EnvEntry& e : environments)
+      if (e.name == opt->env) return e.run(*opt);
+    throw sabpi::cli::UsageError("unknown --env '" + opt->env + "'");
+  };
+});
