@@ -1,0 +1,246 @@
+// The `sabpi plan` command on the real binary: its JSON report, the Monte-Carlo check of the
+// reported value, usage errors (status 2), the policy file and --help.
+//
+// Where the binary is: tests/CMakeLists.txt puts test_<component> in <build>/tests/ and the tool
+// goes to <build>/bin/sabpi (cmake/SabpiTargets.cmake, SABPI_BIN_DIR), so the binary is
+// found from this executable's own path (/proc/self/exe): <dirname>/../bin/sabpi. The
+// environment variable SABPI_EXECUTABLE overrides that (e.g. for an installed tool). The test
+// executable does not depend on the `sabpi` target: build both (a full build does).
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path sabpi_executable() {
+  if (const char* given = std::getenv("SABPI_EXECUTABLE"); given != nullptr && *given != '\0')
+    return given;
+  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "bin" / "sabpi";
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+struct Run {
+  int status = -1;
+  std::string out;  // what the command wrote to the pipe
+};
+
+// Runs `sabpi <args> <redirections>` through the shell; the caller's redirections choose what
+// reaches the pipe (stdout by default).
+Run run(const std::string& args) {
+  const fs::path exe = sabpi_executable();
+  REQUIRE_MESSAGE(fs::exists(exe), "no sabpi binary at ", exe.string(),
+                  ": build the `sabpi` target (or set SABPI_EXECUTABLE)");
+  const std::string command = shell_quote(exe.string()) + " " + args;
+  Run r;
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE_MESSAGE(pipe != nullptr, "popen failed: ", command);
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;)
+    r.out.append(buf.data(), n);
+  const int wait_status = ::pclose(pipe);
+  REQUIRE_MESSAGE(WIFEXITED(wait_status), "the command did not exit normally: ", command);
+  r.status = WEXITSTATUS(wait_status);
+  return r;
+}
+
+nlohmann::json parse_report(const Run& r) {
+  INFO("stdout: ", r.out);
+  REQUIRE(r.status == 0);
+  nlohmann::json j;
+  REQUIRE_NOTHROW(j = nlohmann::json::parse(r.out));  // exactly one JSON value, nothing else
+  REQUIRE(j.is_object());
+  return j;
+}
+
+fs::path scratch(const std::string& name) {
+  return fs::path(SABPI_TEST_BINARY_DIR) / name;
+}
+
+}  // namespace
+
+TEST_SUITE("cli") {
+  TEST_CASE("plan door-key: the JSON report and its Monte-Carlo check agree") {
+    const Run r =
+        run("plan --env door-key --seed 1 --iterations 300 --report json --evaluate 2000 --quiet");
+    const nlohmann::json j = parse_report(r);
+    for (const char* key :
+         {"env", "algorithm", "seed", "value", "iterations", "nodes", "seconds", "stop_reason", "k",
+          "c", "t_prop", "dt", "mc_runs", "mc_success", "mc_stderr", "mc_mismatches"})
+      CHECK_MESSAGE(j.contains(key), "missing ", key);
+    CHECK(j["env"] == "door-key");
+    CHECK(j["algorithm"] == "sabpi");
+    CHECK(j["seed"] == 1);
+    CHECK(j["k"] == 1000);  // the SolverParams defaults
+    CHECK(j["c"].get<double>() == doctest::Approx(0.05));
+    CHECK(j["t_prop"].get<double>() == doctest::Approx(1.0));
+    CHECK(j["dt"].get<double>() == doctest::Approx(0.05));
+
+    const double value = j["value"].get<double>();
+    CHECK(value >= 0.0);
+    CHECK(value <= 1.0);
+    CHECK(j["iterations"].get<std::uint64_t>() <= 300);
+    CHECK(j["nodes"].get<std::uint64_t>() >= 1);
+    const std::string reason = j["stop_reason"];
+    CHECK((reason == "iterations" || reason == "target" || reason == "exhausted"));
+    if (reason == "target") CHECK(value >= 1.0 - 1e-9);
+
+    // The value is exact under the model, so 2000 independent executions estimate it with a
+    // binomial standard error; 4 standard errors (at least 4 / 2000, for a value of 0 or 1
+    // where the estimated error vanishes) fail a correct solver with probability < 1e-4.
+    CHECK(j["mc_runs"] == 2000);
+    CHECK(j["mc_mismatches"] == 0);
+    const double mc = j["mc_success"].get<double>(), se = j["mc_stderr"].get<double>();
+    CHECK(se == doctest::Approx(std::sqrt(mc * (1 - mc) / 2000)));
+    CHECK(std::abs(value - mc) <= 4 * std::max(se, 1.0 / 2000) + 1e-9);
+  }
+
+  TEST_CASE("plan: the same seed gives the same solve") {
+    const std::string args =
+        "plan --env door-key --seed 7 --iterations 20 --k 200 --report json -q";
+    const nlohmann::json a = parse_report(run(args)), b = parse_report(run(args));
+    CHECK(a["value"] == b["value"]);
+    CHECK(a["nodes"] == b["nodes"]);
+    CHECK(a["iterations"] == b["iterations"]);
+  }
+
+  TEST_CASE("plan: the text report and the progress lines") {
+    const fs::path err = scratch("plan_progress.txt");
+    const Run r = run("plan --env door-key --iterations 5 --k 100 2>" + shell_quote(err.string()));
+    INFO("stdout: ", r.out);
+    CHECK(r.status == 0);
+    CHECK(r.out.find("env          door-key\n") != std::string::npos);
+    CHECK(r.out.find("\nvalue        ") != std::string::npos);
+    CHECK(r.out.find("\niterations   5\n") != std::string::npos);
+    CHECK(r.out.find("\nstop reason  iterations\n") != std::string::npos);
+    // stderr is a file here, not a terminal: plain lines, no carriage returns, and the final
+    // state last.
+    std::ifstream in(err);
+    const std::string progress((std::istreambuf_iterator<char>(in)), {});
+    INFO("stderr: ", progress);
+    CHECK(progress.find('\r') == std::string::npos);
+    CHECK(progress.rfind("iteration 5  nodes ") != std::string::npos);
+    CHECK(progress.size() > 0);
+    CHECK(progress.back() == '\n');
+
+    const Run quiet = run("plan --env door-key --iterations 2 --k 10 --quiet 2>&1 >/dev/null");
+    CHECK(quiet.status == 0);
+    CHECK(quiet.out.empty());
+  }
+
+  TEST_CASE("plan: bad values are usage errors, status 2, naming the option") {
+    struct Case {
+      const char* args;
+      const char* names;
+    };
+    for (const Case& c :
+         {Case{"--k 0", "k"}, Case{"--c -1", "--c"}, Case{"--dt 0", "--dt"},
+          Case{"--dt -0.5", "--dt"}, Case{"--t-prop 0.01", "--t-prop"}, Case{"--time -1", "--time"},
+          Case{"--env nope", "--env"}, Case{"--seed -1", "--seed"},
+          Case{"--iterations -3", "--iterations"}, Case{"--evaluate 0", "--evaluate"},
+          Case{"--report xml", "--report"}, Case{"--target 2", "--target"}}) {
+      std::string args = c.args;
+      if (args.find("--env") == std::string::npos) args = "--env door-key " + args;
+      if (args.find("--iterations") == std::string::npos) args += " --iterations 1";
+      const Run r = run("plan " + args + " -q 2>&1 >/dev/null");
+      CAPTURE(c.args);
+      INFO("stderr: ", r.out);
+      CHECK(r.status == 2);
+      CHECK(r.out.find(c.names) != std::string::npos);
+      CHECK(r.out.find("run 'sabpi plan --help'") != std::string::npos);
+    }
+    const Run k0 = run("plan --env door-key --k 0 2>&1 >/dev/null");
+    CHECK(k0.status == 2);
+    CHECK(k0.out.rfind("sabpi plan: --k = 0: ", 0) == 0);  // one line, then the hint
+    CHECK(std::count(k0.out.begin(), k0.out.end(), '\n') == 2);
+  }
+
+  TEST_CASE("plan: --policy-json writes the policy with the report's value") {
+    const fs::path file = scratch("plan_policy.json");
+    fs::remove(file);
+    const nlohmann::json report =
+        parse_report(run("plan --env door-key --seed 1 --iterations 50 --report json -q "
+                         "--policy-json " +
+                         shell_quote(file.string())));
+    REQUIRE(fs::exists(file));
+    std::ifstream in(file);
+    nlohmann::json policy;
+    REQUIRE_NOTHROW(policy = nlohmann::json::parse(in));
+    CHECK(policy["format"] == "sabpi-policy");
+    CHECK(policy["version"] == 1);
+    // The solver's backed-up value and the policy's recomputation from its leaves sum the
+    // same terms; allow for a different rounding order.
+    const double value = report["value"].get<double>();
+    CHECK(policy["value"].get<double>() == doctest::Approx(value).epsilon(1e-12));
+    const auto& nodes = policy["nodes"];
+    REQUIRE(nodes.is_array());
+    REQUIRE(!nodes.empty());
+    CHECK(nodes[0]["value"].get<double>() == policy["value"].get<double>());
+    CHECK(report["policy_nodes"] == nodes.size());
+    CHECK(policy["environment"]["states"] == nlohmann::json({"key0", "key1", "key2"}));
+
+    // Every node's value, recomputed here from the file alone: accepted mass at a stop, else
+    // the probability-weighted sum over the children; each belief a distribution.
+    const double dt = policy["dt"].get<double>();
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+      const auto& n = nodes[i];
+      CAPTURE(i);
+      CHECK(n["id"] == i);
+      double mass = 0;
+      for (const auto& b : n["belief"]) mass += b["p"].get<double>();
+      CHECK(mass == doctest::Approx(1.0));
+      if (n["action"].is_null()) {
+        CHECK(n["children"].empty());
+        CHECK(n["value"].get<double>() == doctest::Approx(n["accepted"].get<double>()));
+        continue;
+      }
+      CHECK(n["action"]["duration"].get<double>() ==
+            doctest::Approx(n["action"]["steps"].get<double>() * dt));
+      double v = 0, p = 0;
+      for (const auto& c : n["children"]) {
+        const std::size_t id = c.get<std::size_t>();
+        REQUIRE(id > i);
+        REQUIRE(id < nodes.size());
+        v += nodes[id]["probability"].get<double>() * nodes[id]["value"].get<double>();
+        p += nodes[id]["probability"].get<double>();
+      }
+      CHECK(p == doctest::Approx(1.0));
+      CHECK(n["value"].get<double>() == doctest::Approx(v));
+    }
+  }
+
+  TEST_CASE("plan: an unwritable policy file is status 1") {
+    const Run r =
+        run("plan --env door-key --iterations 1 -q --policy-json /nonexistent-dir/p.json 2>&1");
+    INFO("output: ", r.out);
+    CHECK(r.status == 1);
+    CHECK(r.out.find("/nonexistent-dir/p.json") != std::string::npos);
+  }
+
+  TEST_CASE("plan --help exits 0") {
+    const Run r = run("plan --help");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("--env") != std::string::npos);
+    CHECK(r.out.find("door-key") != std::string::npos);
+  }
+}
