@@ -124,7 +124,7 @@ struct ObservationOutcome {
 /// - `pending_observations(x, b)`: observation regions containing x whose memory bit is 0;
 /// - `initial_belief(x0)`, `after_letter(b, occupancy)` (the DFA jump for each environment
 ///   state), `after_observations(b, regions, out)` (the Bayes update, one outcome per
-///   observation result with non-zero probability, appended to `out`);
+///   observation result with non-zero probability, replacing the contents of `out`);
 /// - `accepted_mass(b)`, `trapped_mass(b)`;
 /// - for execution in a true environment `e`: `num_environments()`, `sample_environment(rng)`,
 ///   `unvisited_observations(x, memory)` (as `pending_observations` for given memory bits),

@@ -136,7 +136,7 @@ struct Halfspace : RegionBase {
   }
 };
 
-/// Box lo <= x[axes] <= hi; throws ValidationError for lo > hi or NaN.
+/// Box lo <= x[axes] <= hi; throws ValidationError for lo >= hi (an empty interior) or NaN.
 inline Box box(std::initializer_list<int> axes, std::initializer_list<double> lo,
                std::initializer_list<double> hi) {
   Box b;

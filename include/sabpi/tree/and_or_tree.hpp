@@ -106,7 +106,7 @@ class AndOrTree {
   NodeId add_outcome(ActionId a, NodeData data, double weight, Score terminal) {
     const auto id = static_cast<NodeId>(nodes_.size());
     Action& act = actions_[a];
-    if (act.first_child + act.num_children != id)
+    if (a + 1 != actions_.size() || act.first_child + act.num_children != id)
       throw std::logic_error("AndOrTree::add_outcome: outcomes must follow their action");
     ++act.num_children;
     nodes_.push_back({std::move(data), terminal, terminal, weight, a, no_id, no_id, 0});
