@@ -86,7 +86,8 @@ inline std::vector<Eigen::Vector2d> fire_detection_sites(std::size_t n) {
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t row = i / cols, col = i % cols;
-    const double x = cols == 1 ? 5.0 : 2.5 + 5.0 * static_cast<double>(col) / (cols - 1);
+    const double x =
+        cols == 1 ? 5.0 : 2.5 + 5.0 * static_cast<double>(col) / static_cast<double>(cols - 1);
     const double y = rows == 1 ? 5.0 : 4.5 + 2.0 * static_cast<double>(row);
     out.emplace_back(x, y);
   }
