@@ -5,7 +5,10 @@
 // goes to <build>/bin/sabpi (cmake/SabpiTargets.cmake, SABPI_BIN_DIR), so the binary is
 // found from this executable's own path (/proc/self/exe): <dirname>/../bin/sabpi. The
 // environment variable SABPI_EXECUTABLE overrides that (e.g. for an installed tool). The test
-// executable does not depend on the `sabpi` target: build both (a full build does).
+// executable does not depend on the `sabpi` target: build both (a full build does). A tree
+// configured without the tool (SABPI_BUILD_TOOLS=OFF in its CMakeCache.txt, as in the nested
+// sanitizer tree of tests/quality) has no binary to drive: the binary's tests then pass with a
+// message saying so, and a missing binary in any other tree fails them.
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
@@ -23,10 +26,39 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const char* given_executable() {
+  const char* given = std::getenv("SABPI_EXECUTABLE");
+  return given != nullptr && *given != '\0' ? given : nullptr;
+}
+
+// <build>/tests/test_cli -> <build>
+fs::path build_dir() {
+  return fs::read_symlink("/proc/self/exe").parent_path().parent_path();
+}
+
 fs::path sabpi_executable() {
-  if (const char* given = std::getenv("SABPI_EXECUTABLE"); given != nullptr && *given != '\0')
-    return given;
-  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "bin" / "sabpi";
+  if (const char* given = given_executable()) return given;
+  return build_dir() / "bin" / "sabpi";
+}
+
+// False iff this build tree's CMakeCache.txt turns the tool off.
+bool tree_builds_tool() {
+  std::ifstream cache(build_dir() / "CMakeCache.txt");
+  const std::string prefix = "SABPI_BUILD_TOOLS:BOOL=";
+  for (std::string line; std::getline(cache, line);) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    const std::string v = line.substr(prefix.size());
+    return !(v == "OFF" || v == "FALSE" || v == "NO" || v == "0" || v.empty());
+  }
+  return true;
+}
+
+// Whether the binary's tests can run here; says why not.
+bool have_cli() {
+  if (given_executable() != nullptr || tree_builds_tool()) return true;
+  MESSAGE("not run: this build tree is configured with SABPI_BUILD_TOOLS=OFF (no ",
+          sabpi_executable().string(), "); set SABPI_EXECUTABLE to test a binary");
+  return false;
 }
 
 std::string shell_quote(const std::string& s) {
@@ -81,6 +113,7 @@ fs::path scratch(const std::string& name) {
 
 TEST_SUITE("cli") {
   TEST_CASE("plan door-key: the JSON report and its Monte-Carlo check agree") {
+    if (!have_cli()) return;
     const Run r =
         run("plan --env door-key --seed 1 --iterations 300 --report json --evaluate 2000 --quiet");
     const nlohmann::json j = parse_report(r);
@@ -116,6 +149,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("plan: the same seed gives the same solve") {
+    if (!have_cli()) return;
     const std::string args =
         "plan --env door-key --seed 7 --iterations 20 --k 200 --report json -q";
     const nlohmann::json a = parse_report(run(args)), b = parse_report(run(args));
@@ -125,6 +159,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("plan: the text report and the progress lines") {
+    if (!have_cli()) return;
     const fs::path err = scratch("plan_progress.txt");
     const Run r = run("plan --env door-key --iterations 5 --k 100 2>" + shell_quote(err.string()));
     INFO("stdout: ", r.out);
@@ -149,6 +184,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("plan: bad values are usage errors, status 2, naming the option") {
+    if (!have_cli()) return;
     struct Case {
       const char* args;
       const char* names;
@@ -176,6 +212,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("plan: --policy-json writes the policy with the report's value") {
+    if (!have_cli()) return;
     const fs::path file = scratch("plan_policy.json");
     fs::remove(file);
     const nlohmann::json report =
@@ -230,6 +267,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("plan: an unwritable policy file is status 1") {
+    if (!have_cli()) return;
     const Run r =
         run("plan --env door-key --iterations 1 -q --policy-json /nonexistent-dir/p.json 2>&1");
     INFO("output: ", r.out);
@@ -238,6 +276,7 @@ TEST_SUITE("cli") {
   }
 
   TEST_CASE("plan --help exits 0") {
+    if (!have_cli()) return;
     const Run r = run("plan --help");
     CHECK(r.status == 0);
     CHECK(r.out.find("--env") != std::string::npos);
