@@ -111,7 +111,10 @@ class Parser {
 
   std::string describe(const Token& t) const {
     if (t.kind == Tok::end) return "end of input";
-    return "'" + std::string(text_.substr(t.pos, t.len)) + "'";
+    std::string out(1, '\'');
+    out.append(text_.substr(t.pos, t.len));
+    out += '\'';
+    return out;
   }
 
   static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
