@@ -166,7 +166,7 @@ TEST_SUITE("benchmarks") {
     }
   }
 
-  TEST_CASE("Fire Detection: a hover holds the quadcopter in place for 10 s") {
+  TEST_CASE("Fire Detection hover holds the quadcopter in place for 10 s") {
     const auto problem = sabpi::fire_detection();
     const auto u = sabpi::fire_detection_hover_control();
     CHECK(u[0] == doctest::Approx(0.468 * 9.81));
@@ -181,7 +181,7 @@ TEST_SUITE("benchmarks") {
     CHECK(problem.model.occupancy(x) == 0);
   }
 
-  TEST_CASE("Fire Detection: solved values agree with Monte-Carlo within 4 standard errors") {
+  TEST_CASE("Fire Detection solved values agree with Monte-Carlo within 4 standard errors") {
     // 20000 runs; |value - success rate| <= 4 standard errors, and no run leaves the policy.
     auto check = [](sabpi::Problem<FireDetectionDynamics, FireModel> problem, std::uint64_t seed,
                     std::uint64_t iterations) {
@@ -216,7 +216,7 @@ TEST_SUITE("benchmarks") {
     }
   }
 
-  TEST_CASE("Fire Detection growth family: n = 1..8 sites, |E| = 2^n") {
+  TEST_CASE("Fire Detection growth family n = 1..8 sites with 2^n environment states") {
     for (std::size_t n = 1; n <= 8; ++n) {
       CAPTURE(n);
       const auto problem = sabpi::fire_detection({.site_prior = std::vector<double>(n, 0.3)});
