@@ -170,7 +170,7 @@ TEST_SUITE("ltlf") {
     }
   }
 
-  TEST_CASE("dfa: limits: 32 atoms, more is an error; max_states") {
+  TEST_CASE("dfa: at most 32 atoms and max_states are enforced") {
     std::string wide = "p0";
     for (int i = 1; i < 32; ++i) wide += " & p" + std::to_string(i);
     wide = "F(" + wide + ")";

@@ -87,7 +87,9 @@ TEST_SUITE("ltlf") {
     }
   }
 
-  TEST_CASE("MONA and the direct semantics: 2000 random formulas, size <= 20, <= 5 atoms") {
+  TEST_CASE(
+      "MONA and the direct semantics agree on 2000 random formulas up to size 20 over up to 5 "
+      "atoms") {
     std::mt19937_64 rng(20260212);
     std::vector<Formula> formulas;
     for (int i = 0; i < 2000; ++i) {

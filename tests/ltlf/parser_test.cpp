@@ -72,7 +72,7 @@ TEST_SUITE("ltlf") {
     CHECK(parse("(a & b) & c").operands().size() == 2);
   }
 
-  TEST_CASE("parser: the Spot syntax reads X as weak next and X[!] as strong next") {
+  TEST_CASE("parser: the Spot syntax reads a bare X as weak next and X-bang as strong next") {
     CHECK(parse("X a", Syntax::spot) == parse("WX a"));
     CHECK(parse("X[!] a", Syntax::spot) == parse("X a"));
     CHECK(parse("X[!]X a", Syntax::spot) == parse("X WX a"));
@@ -91,7 +91,7 @@ TEST_SUITE("ltlf") {
     CHECK(error_of("1", Syntax::standard).column() == 1);
   }
 
-  TEST_CASE("parser: errors name the column and what was expected, with a caret") {
+  TEST_CASE("parser: errors name the column and what was expected under a caret") {
     const ParseError e = error_of("a & (b | ");
     CHECK(e.column() == 10);
     CHECK(e.expected().find("formula") != std::string::npos);
