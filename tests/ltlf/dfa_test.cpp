@@ -29,7 +29,7 @@ bool accepts(const ExplicitDfa& dfa, const std::vector<Letter>& trace) {
 }  // namespace
 
 TEST_SUITE("ltlf") {
-  TEST_CASE("dfa: the Door-Key task, worked out by hand") {
+  TEST_CASE("dfa: the Door-Key task worked out by hand") {
     const ExplicitDfa dfa = ExplicitDfa::from_ltlf("(!door U correctkey) & F door");
     REQUIRE(dfa.atoms() == std::vector<std::string>{"door", "correctkey"});
     // States: waiting for the key (0), key held, door pending (1), door first (trap), done.

@@ -34,7 +34,7 @@ ParseError error_of(const std::string& text, Syntax syntax = Syntax::standard) {
 }  // namespace
 
 TEST_SUITE("ltlf") {
-  TEST_CASE("parser: atoms, constants and every operator") {
+  TEST_CASE("parser: atoms and constants and every operator") {
     CHECK(parse("door_2") == atom("door_2"));
     CHECK(parse("_x") == atom("_x"));
     CHECK(parse("true").op() == Op::constant_true);
@@ -127,7 +127,7 @@ TEST_SUITE("ltlf") {
     CHECK_THROWS_AS(parse("&"), std::invalid_argument);
   }
 
-  TEST_CASE("parser: nesting is bounded, not a stack overflow") {
+  TEST_CASE("parser: nesting is bounded instead of overflowing the stack") {
     const std::size_t deep = sabpi::ltlf::max_formula_depth + 10;
     CHECK_THROWS_AS(parse(std::string(100000, '(')), ParseError);
     CHECK_THROWS_AS(parse(std::string(100000, '!') + "a"), ParseError);
