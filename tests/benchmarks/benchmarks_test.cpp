@@ -72,7 +72,7 @@ sabpi::FuelCar::State rover(double x, double y, double fuel, double theta = 0, d
 }  // namespace
 
 TEST_SUITE("benchmarks") {
-  TEST_CASE("Fork: geometry, start and validity") {
+  TEST_CASE("Fork: geometry and start") {
     const auto p = sabpi::fork();
     CHECK_NOTHROW(p.validate());
     CHECK(p.start == car(5, 1, pi / 2, 0));
@@ -112,7 +112,7 @@ TEST_SUITE("benchmarks") {
     CHECK(sabpi::fork_exit().contains(car(5, 8.5)));
   }
 
-  TEST_CASE("Fork: labels, observations and the task at hand-picked states") {
+  TEST_CASE("Fork: labels and sensors at hand-picked states and the task on them") {
     const auto p = sabpi::fork({.left_blocked = 0.3, .right_blocked = 0.6, .accuracy = 0.9});
     const auto& m = p.model;
     REQUIRE(m.num_environments() == 4);  // bit 0 = left blocked, bit 1 = right blocked
@@ -175,7 +175,7 @@ TEST_SUITE("benchmarks") {
     check_sound(solver, 399);
   }
 
-  TEST_CASE("Rock-Sample: geometry, fuel and start") {
+  TEST_CASE("Rock-Sample: geometry and fuel and start") {
     const auto p = sabpi::rock_sample();
     CHECK_NOTHROW(p.validate());
     CHECK(p.start == rover(1, 1, 0.5, pi / 4, 0));
@@ -200,7 +200,7 @@ TEST_SUITE("benchmarks") {
     CHECK(y[4] == doctest::Approx(0.47));
   }
 
-  TEST_CASE("Rock-Sample: labels, observations and the task at hand-picked states") {
+  TEST_CASE("Rock-Sample: labels and sensors at hand-picked states and the task on them") {
     const auto p = sabpi::rock_sample({.good_prior = sabpi::rock_sample_paper_prior_b});
     const auto& m = p.model;
     REQUIRE(m.num_environments() == 8);  // bit i = rock i good
@@ -266,7 +266,7 @@ TEST_SUITE("benchmarks") {
     check_sound(solver, 599);
   }
 
-  TEST_CASE("random_boolean_prior: uniform in [0.05, 0.95), reproducible, prefix-stable") {
+  TEST_CASE("random_boolean_prior: uniform from 0.05 to 0.95 and reproducible and prefix-stable") {
     const auto a = sabpi::random_boolean_prior(5, 7);
     REQUIRE(a.size() == 5);
     sabpi::Rng rng(7);
