@@ -58,6 +58,10 @@ class EstExpander {
     if (m.active) ++size_;
   }
 
+  /// The EST selector weighs coverage only: subtree membership does not change it.
+  void add_local(std::uint32_t, const State&, std::uint32_t) {}
+  bool last_was_local() const { return false; }
+
   std::size_t size() const { return size_; }
 
   template <class S>

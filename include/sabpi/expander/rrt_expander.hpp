@@ -58,9 +58,13 @@ class RrtExpander {
     size_ = 0;
   }
 
-  /// Deactivates every mode (a new subtree is selected).
+  /// Deactivates every mode and forgets the subtree's nodes (a new subtree is selected).
   void clear() {
-    for (std::uint32_t s : active_) modes_[s].active = false;
+    for (std::uint32_t s : active_) {
+      modes_[s].active = false;
+      modes_[s].local.clear();
+      modes_[s].local_ids.clear();
+    }
     active_.clear();
     size_ = 0;
   }
@@ -83,6 +87,17 @@ class RrtExpander {
     if (m.active) ++size_;
   }
 
+  /// A node of `mode` that is in the selected subtree (or descends from one that is during
+  /// this iteration); it should also have been `add`ed.
+  void add_local(std::uint32_t id, const State& x, std::uint32_t mode) {
+    Mode& m = modes_[slot(mode)];
+    m.local.insert(x, static_cast<std::uint32_t>(m.local_ids.size()));
+    m.local_ids.push_back(id);
+  }
+
+  /// Whether the last `select` searched the subtree's own nodes.
+  bool last_was_local() const { return last_local_; }
+
   /// Number of nodes in the active modes.
   std::size_t size() const { return size_; }
 
@@ -95,19 +110,22 @@ class RrtExpander {
     } while (modes_[s].ids.empty());
     const Mode& m = modes_[s];
     const State target = sampler.sample_state(rng);
-    return m.ids[m.index.nearest(target)];
+    last_local_ = !m.local_ids.empty() && (rng() >> 63) != 0;
+    return last_local_ ? m.local_ids[m.local.nearest(target)] : m.ids[m.index.nearest(target)];
   }
 
  private:
   struct Mode {
     Index index;
     std::vector<std::uint32_t> ids;  ///< tree node of each point in the index
+    Index local;                     ///< this iteration's subtree nodes of the mode
+    std::vector<std::uint32_t> local_ids;
     bool active = false;
   };
 
   std::uint32_t slot(std::uint32_t mode) {
     auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
-    if (fresh) modes_.push_back({Index(metric_), {}, false});
+    if (fresh) modes_.push_back({Index(metric_), {}, Index(metric_), {}, false});
     return it->second;
   }
 
@@ -116,6 +134,7 @@ class RrtExpander {
   std::unordered_map<std::uint32_t, std::uint32_t> slot_of_mode_;
   std::vector<std::uint32_t> active_;
   std::size_t size_ = 0;
+  bool last_local_ = false;
 };
 
 }  // namespace sabpi

@@ -285,7 +285,11 @@ class SaBPI {
     ucb_.select(tree_, 0, params_.c, subtree_);
     expander_.clear();
     for (NodeId n : subtree_)
-      if (improvable(n)) expander_.activate(tree_.node(n).data.mode);
+      if (improvable(n)) {
+        const auto& d = tree_.node(n).data;
+        expander_.activate(d.mode);
+        expander_.add_local(n, d.x, d.mode);
+      }
     ++stats_.iterations;
     if (expander_.size() == 0) return any_improvable();
     for (std::size_t j = 0; j < params_.k && expander_.size() > 0; ++j) {
@@ -334,6 +338,7 @@ class SaBPI {
   /// action with one child per outcome, back the values up.
   void explore_once() {
     const NodeId n = expander_.select(rng_, sampler_);
+    const bool local = expander_.last_was_local();
     if (!improvable(n)) {  // its value reached 1 since it joined its mode
       ++stats_.skipped;
       return;
@@ -396,6 +401,7 @@ class SaBPI {
       const std::uint32_t m = tree_.node(c).data.mode;
       expander_.add(c, x, m);
       expander_.activate(m);
+      if (local) expander_.add_local(c, x, m);
     }
   }
 
