@@ -146,6 +146,23 @@ TEST_SUITE("cli") {
     const double mc = j["mc_success"].get<double>(), se = j["mc_stderr"].get<double>();
     CHECK(se == doctest::Approx(std::sqrt(mc * (1 - mc) / 2000)));
     CHECK(std::abs(value - mc) <= 4 * std::max(se, 1.0 / 2000) + 1e-9);
+    // Door-Key's dynamics are deterministic and its observations perfect: a policy succeeds
+    // in a subset of the three equally likely correct keys, so its value is a multiple of 1/3.
+    CHECK(std::abs(3 * value - std::round(3 * value)) <= 1e-9);
+  }
+
+  TEST_CASE("plan door-key: a value strictly between 0 and 1 survives Monte-Carlo too") {
+    if (!have_cli()) return;
+    // Seed 2 stops at 60 iterations short of the optimum (2/3 on the build this was written
+    // on), so the check below runs with a non-zero standard error.
+    const nlohmann::json j = parse_report(
+        run("plan --env door-key --seed 2 --iterations 60 --report json --evaluate 4000 -q"));
+    const double value = j["value"].get<double>();
+    const double mc = j["mc_success"].get<double>(), se = j["mc_stderr"].get<double>();
+    CHECK(j["stop_reason"] == (value >= 1.0 - 1e-9 ? "target" : "iterations"));
+    CHECK(j["mc_mismatches"] == 0);
+    CHECK(std::abs(3 * value - std::round(3 * value)) <= 1e-9);
+    CHECK(std::abs(value - mc) <= 4 * std::max(se, 1.0 / 4000) + 1e-9);
   }
 
   TEST_CASE("plan: the same seed gives the same solve") {
