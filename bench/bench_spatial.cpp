@@ -13,6 +13,9 @@
 // [0, 10]^2 x [-pi, pi] x [-1, 1] (SE(2) x R, OMPL's compound car metric).
 
 #include <benchmark/benchmark.h>
+// nanoflann (Debian libnanoflann-dev) is optional: without it only sabpi's indices run.
+#if __has_include(<nanoflann.hpp>)
+#define SABPI_BENCH_NANOFLANN 1
 // nanoflann 1.4.3 copies a tree whose root box is unset: a false -Wmaybe-uninitialized.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
@@ -21,6 +24,9 @@
 #include <nanoflann.hpp>
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
+#else
+#define SABPI_BENCH_NANOFLANN 0
 #endif
 
 #include <Eigen/Core>
@@ -221,6 +227,7 @@ void BM_Query(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(n);
 }
 
+#if SABPI_BENCH_NANOFLANN
 // --- nanoflann ----------------------------------------------------------------------------
 
 struct Cloud {
@@ -267,6 +274,8 @@ class NanoIndex {
   std::optional<NanoTree> tree_;
 };
 
+#endif  // SABPI_BENCH_NANOFLANN
+
 using Spatial4 = sabpi::SpatialIndex<Vec4, Euclid4>;
 using Brute4 = sabpi::BruteForceIndex<Vec4, Euclid4>;
 using SpatialSe2r = sabpi::SpatialIndex<Vec4, Se2RMetric>;
@@ -297,27 +306,37 @@ void sizes_brute(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_Workload<Spatial4>)->Apply(sizes);
+#if SABPI_BENCH_NANOFLANN
 BENCHMARK(BM_Workload<NanoIndex>)->Apply(sizes);
+#endif
 BENCHMARK(BM_Workload<Brute4>)->Apply(sizes_brute);
 BENCHMARK(BM_Workload<SpatialSe2r, true>)->Apply(sizes);
 BENCHMARK(BM_Workload<BruteSe2r, true>)->Apply(sizes_brute);
 BENCHMARK(BM_Workload<QuadSpatial>)->Apply(sizes);
 
 BENCHMARK(BM_QueryInsert<Spatial4>)->Apply(sizes_paused);
+#if SABPI_BENCH_NANOFLANN
 BENCHMARK(BM_QueryInsert<NanoIndex>)->Apply(sizes_paused);
+#endif
 BENCHMARK(BM_QueryInsert<SpatialSe2r, true>)->Apply(sizes_paused);
 
 BENCHMARK(BM_Grow<SpatialSe2r, true>)->Apply(grow_sizes);
 BENCHMARK(BM_Grow<Spatial4>)->Apply(grow_sizes);
+#if SABPI_BENCH_NANOFLANN
 BENCHMARK(BM_Grow<NanoIndex>)->Apply(grow_sizes);
+#endif
 
 BENCHMARK(BM_Build<Spatial4>)->Apply(sizes);
+#if SABPI_BENCH_NANOFLANN
 BENCHMARK(BM_Build<NanoIndex>)->Apply(sizes);
+#endif
 BENCHMARK(BM_Build<SpatialSe2r, true>)->Apply(sizes);
 BENCHMARK(BM_InsertAll<Spatial4>)->Apply(sizes);
 
 BENCHMARK(BM_Query<Spatial4>)->Apply(sizes);
+#if SABPI_BENCH_NANOFLANN
 BENCHMARK(BM_Query<NanoIndex>)->Apply(sizes);
+#endif
 BENCHMARK(BM_Query<Brute4>)->Apply(sizes_brute);
 BENCHMARK(BM_Query<SpatialSe2r, true>)->Apply(sizes);
 BENCHMARK(BM_Query<BruteSe2r, true>)->Apply(sizes_brute);
