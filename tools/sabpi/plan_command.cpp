@@ -245,12 +245,16 @@ struct EnvEntry {
   int (*run)(const PlanOptions&);
 };
 
-// Adding a benchmark is one line here: build its problem, hand it to run_plan.
+/// The minimal DFA of a benchmark's LTLf task.
+sabpi::ExplicitDfa task(const char* formula) {
+  return sabpi::ExplicitDfa::from_ltlf(formula);
+}
+
+// Adding a benchmark is one entry here: build its problem, hand it to run_plan.
 constexpr std::array environments{
     EnvEntry{"door-key", "2-D single integrator, 3 keys, (!door U correctkey) & F door",
              [](const PlanOptions& o) {
-               return run_plan(sabpi::door_key(sabpi::ExplicitDfa::from_ltlf(sabpi::door_key_task)),
-                               o);
+               return run_plan(sabpi::door_key(task(sabpi::door_key_task)), o);
              }},
 };
 
