@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages sabpi needs. A quick no-op when everything is there.
-# Usage: scripts/install-deps.sh [--bench]   (--bench adds OMPL, the optional comparison)
+# Usage: scripts/install-deps.sh [--bench]   (--bench adds OMPL and nanoflann, the optional comparisons)
 set -euo pipefail
 
 packages=(
@@ -11,7 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev     # the sabpi command-line tool
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(libompl-dev)
+  packages+=(libompl-dev libnanoflann-dev)
 fi
 
 missing=()

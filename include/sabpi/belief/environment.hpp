@@ -37,7 +37,8 @@ class Environment {
     detail::require(std::abs(sum - 1.0) <= probability_sum_tolerance, "sum(prior)", sum,
                     "must be 1 within 1e-9");
     if (names_.empty())
-      for (std::size_t e = 0; e < prior_.size(); ++e) names_.push_back("e" + std::to_string(e));
+      for (std::size_t e = 0; e < prior_.size(); ++e)
+        names_.push_back(std::string("e").append(std::to_string(e)));
     detail::require(names_.size() == prior_.size(), "names", names_.size(),
                     "needs one name per environment state (" + std::to_string(prior_.size()) + ")");
   }
@@ -70,7 +71,9 @@ class Environment {
       for (std::size_t i = 0; i < variables.size(); ++i) {
         const bool on = (e >> i) & 1U;
         prior[e] *= on ? p_true[i] : 1.0 - p_true[i];
-        names[e] += (i ? "," : "") + std::string(on ? "" : "!") + variables[i];
+        if (i) names[e].append(",");
+        if (!on) names[e].append("!");
+        names[e].append(variables[i]);
       }
     }
     Environment env(std::move(prior), std::move(names));

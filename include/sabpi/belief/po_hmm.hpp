@@ -219,6 +219,9 @@ class PoHmm {
         }
   }
 
+  /// The largest distance to acceptance over the support of b (SaBRS's heuristic cost).
+  double worst_distance(BeliefId b) const { return records_[b].worst_distance; }
+
   /// Fewest letters (of those the regions can produce) from q to acceptance.
   double distance_to_acceptance(AutomatonState q) const {
     return q < distance_.size() ? distance_[q] : 0.0;
@@ -324,6 +327,7 @@ class PoHmm {
     double accepted;
     double trapped;
     double progress;
+    double worst_distance;
   };
 
   void check_region(const R& region, const std::string& what) const {
@@ -363,9 +367,10 @@ class PoHmm {
         if (same) return id;
       }
     }
-    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0};
+    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0, 0};
     for (const auto& entry : scratch_) {
       rec.progress -= entry.p * distance_to_acceptance(entry.q);
+      rec.worst_distance = std::max(rec.worst_distance, distance_to_acceptance(entry.q));
       if (automaton_.is_accepting(entry.q))
         rec.accepted += entry.p;
       else if (automaton_.is_trap(entry.q))

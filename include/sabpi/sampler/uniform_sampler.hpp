@@ -3,6 +3,9 @@
 /// The default sampler: uniform states in a box, uniform controls, uniform durations.
 
 #include <cstddef>
+#include <string>
+
+#include <Eigen/Core>
 
 #include "sabpi/concepts/concepts.hpp"
 #include "sabpi/core/validation.hpp"

@@ -127,23 +127,82 @@ struct ControlAction {
 
 inline constexpr std::uint32_t observed_bit = 0x80000000U;
 
-/// \brief The SaBPI solver: UCB-ST picks a policy subtree, k Explore steps grow it by
-/// kinodynamic propagation with guards, exact backups keep every value a sound lower bound.
+/// Success probability, backed up as an exact expectation (SaBPI and the RRT baseline).
+/// Ties between equal values go to more expected task progress.
+struct ExpectedSuccess {
+  using Backup = ExpectationBackup;
+  /// The tree's value is the policy's exact success probability.
+  static constexpr bool tree_value_is_exact = true;
+
+  template <class M>
+  static Score leaf(const M& model, BeliefId b) {
+    if constexpr (requires { model.progress(b); })
+      return {model.accepted_mass(b), model.progress(b)};
+    else
+      return {model.accepted_mass(b), 0.0};
+  }
+  /// Worth growing: some mass is still undecided and the value is below 1.
+  template <class M>
+  static bool improvable(const M& model, BeliefId b, double value) {
+    return value < 1.0 - 1e-12 && model.accepted_mass(b) + model.trapped_mass(b) < 1.0 - 1e-12;
+  }
+};
+
+/// Worst-case semantics of SaBRS (Ho, Sunberg and Lahijanian, "Sampling-based reactive
+/// synthesis for nondeterministic hybrid systems", RA-L 2024), ignoring probabilities: a
+/// node wins (1) when every environment state of its support is accepted; an action's value
+/// is the minimum over its outcomes. Ties (and all losing policies) are ordered by the
+/// heuristic cost of DESIGN §4: the worst case over the support of the automaton distance
+/// to acceptance. The policy it returns is scored by exact evaluation, like every other.
+struct WorstCase {
+  using Backup = WorstCaseBackup;
+  static constexpr bool tree_value_is_exact = false;
+
+  template <class M>
+  static Score leaf(const M& model, BeliefId b) {
+    const double win = model.accepted_mass(b) >= 1.0 - 1e-12 ? 1.0 : 0.0;
+    if constexpr (requires { model.worst_distance(b); })
+      return {win, -model.worst_distance(b)};
+    else
+      return {win, 0.0};
+  }
+  /// Worth growing: not won yet, and no mass is trapped (a trapped state can never win).
+  template <class M>
+  static bool improvable(const M& model, BeliefId b, double value) {
+    return value < 1.0 - 1e-12 && model.trapped_mass(b) <= 0.0 && model.accepted_mass(b) < 1.0;
+  }
+};
+
+/// Which nodes an iteration grows: the subtree UCB-ST selects (SaBPI, SaBRS), with one RRT
+/// per discrete mode.
+struct BanditSubtree {
+  static constexpr bool bandit = true;
+};
+
+/// The whole tree, no bandit selection, one nearest-neighbour search over every node that
+/// can still improve (the kinodynamic RRT baseline of DESIGN §4).
+struct WholeTree {
+  static constexpr bool bandit = false;
+};
+
+/// \brief The belief-tree planner that SaBPI and its tree-growing baselines share: an
+/// iteration selects what to grow (`Selection`), k Explore steps grow it by kinodynamic
+/// propagation with guards, and backups under `Semantics` keep every value exact.
 ///
 /// Anytime: after every iteration `value()` and `policy()` give the best policy so far.
 /// The same problem, params and seed give the same tree, policy and value.
-template <Dynamics D, BeliefModel M, class S = UniformSampler<D>, class E = RrtExpander<D>>
+template <Dynamics D, BeliefModel M, class S, class E, class Semantics, class Selection>
 requires Sampler<S, D> && Expander<E, D, S>
-class SaBPI {
+class BeliefTreePlanner {
  public:
   using State = typename D::State;
   using Control = typename D::Control;
-  using Tree = AndOrTree<BeliefNode<State>, ControlAction<Control>, ExpectationBackup>;
+  using Tree = AndOrTree<BeliefNode<State>, ControlAction<Control>, typename Semantics::Backup>;
   using PolicyType = Policy<State, Control>;
   using ProgressCallback = std::function<void(const Progress&)>;
 
   /// Throws ValidationError for invalid params or problem.
-  SaBPI(Problem<D, M> problem, SolverParams params = {})
+  BeliefTreePlanner(Problem<D, M> problem, SolverParams params = {})
       : problem_(std::move(problem)),
         params_((params.validate(), params)),
         sampler_(problem_.dynamics, problem_.sample_lower, problem_.sample_upper),
@@ -153,9 +212,8 @@ class SaBPI {
     reset();
   }
 
-  SaBPI(const SaBPI&) = delete;  // the expander refers to this solver's dynamics
-  SaBPI& operator=(const SaBPI&) = delete;
-
+  BeliefTreePlanner(const BeliefTreePlanner&) = delete;  // the expander refers to our dynamics
+  BeliefTreePlanner& operator=(const BeliefTreePlanner&) = delete;
   /// Forgets the tree and restarts from the root with the same seed.
   void reset() {
     tree_.clear();
@@ -177,9 +235,10 @@ class SaBPI {
     const BeliefId b0 = problem_.model.initial_belief(x0);
     mode_of_.clear();
     const RegionMask occ0 = problem_.model.occupancy(x0);
-    tree_.add_root({x0, occ0, b0, 0, mode(b0, occ0)}, score(b0));
+    tree_.add_root({x0, occ0, b0, 0, mode(b0, occ0)}, Semantics::leaf(problem_.model, b0));
     expander_.reset();
-    if (improvable(0)) expander_.add(0, x0, 0);
+    if (improvable(0)) expander_.add(0, x0, tree_.node(0).data.mode);
+    refresh_value();
   }
 
   /// One iteration of Algorithm 1: select a subtree, explore it k times. Returns false when
@@ -237,8 +296,8 @@ class SaBPI {
     return {value(), reason, elapsed(), statistics()};
   }
 
-  /// The value of the best policy found so far: exact under the model.
-  double value() const { return tree_.value(0); }
+  /// The exact success probability of the best policy found so far (`policy().value()`).
+  double value() const { return value_; }
 
   /// The best policy so far (greedy in the tree: argmax Q, or stop where stopping is best).
   PolicyType policy() const {
@@ -276,29 +335,46 @@ class SaBPI {
   std::size_t memory_bytes() const { return tree_.memory_bytes() + problem_.model.memory_bytes(); }
 
   const Tree& tree() const { return tree_; }
+  /// The search's own value of the root (for SaBRS: won or not, not a probability).
+  Score tree_score() const { return tree_.node(0).value; }
   const Problem<D, M>& problem() const { return problem_; }
   const SolverParams& params() const { return params_; }
 
  private:
   bool iterate_until(std::chrono::steady_clock::time_point deadline) {
-    subtree_.clear();
-    ucb_.select(tree_, 0, params_.c, subtree_);
     expander_.clear();
-    for (NodeId n : subtree_)
-      if (improvable(n)) {
-        const auto& d = tree_.node(n).data;
-        expander_.activate(d.mode);
-        expander_.add_local(n, d.x, d.mode);
-      }
+    if constexpr (Selection::bandit) {
+      subtree_.clear();
+      ucb_.select(tree_, 0, params_.c, subtree_);
+      for (NodeId n : subtree_)
+        if (improvable(n)) {
+          const auto& d = tree_.node(n).data;
+          expander_.activate(d.mode);
+          expander_.add_local(n, d.x, d.mode);
+        }
+    } else {
+      expander_.activate(0);  // one mode: every node that can improve
+    }
     ++stats_.iterations;
-    if (expander_.size() == 0) return any_improvable();
+    if (expander_.size() == 0) {
+      refresh_value();
+      return any_improvable();
+    }
     for (std::size_t j = 0; j < params_.k && expander_.size() > 0; ++j) {
       explore_once();
       if (tree_.num_nodes() >= node_cap_) break;
       // the clock is read every 32 steps: a time limit holds to well under a millisecond
       if ((j & 31U) == 31U && std::chrono::steady_clock::now() >= deadline) break;
     }
+    refresh_value();
     return true;
+  }
+
+  void refresh_value() {
+    if constexpr (Semantics::tree_value_is_exact)
+      value_ = tree_.value(0);
+    else
+      value_ = policy().value();
   }
 
   /// The unit of one RRT: a discrete state (belief, occupied regions). Its nodes may come
@@ -307,25 +383,16 @@ class SaBPI {
   /// latest observation node, so that one tree serves one branch only, fragmented the trees
   /// and measured far worse on Door-Key: docs/semantics.md.)
   std::uint32_t mode(BeliefId b, RegionMask occupancy) {
+    if constexpr (!Selection::bandit) return 0;
     const auto [it, fresh] =
         mode_of_.try_emplace(ModeKey{b, occupancy}, static_cast<std::uint32_t>(mode_of_.size()));
     return it->second;
   }
 
-  /// A leaf's value: its accepted mass, ties broken by task progress when the model has it.
-  Score score(BeliefId b) const {
-    if constexpr (requires { problem_.model.progress(b); })
-      return {problem_.model.accepted_mass(b), problem_.model.progress(b)};
-    else
-      return {problem_.model.accepted_mass(b), 0.0};
-  }
-
   /// A node the Explore step may grow: its value is below 1 and some mass is undecided.
   bool improvable(NodeId n) const {
     const auto& node = tree_.node(n);
-    if (node.value.value >= 1.0 - 1e-12) return false;
-    const BeliefId b = node.data.belief;
-    return problem_.model.accepted_mass(b) + problem_.model.trapped_mass(b) < 1.0 - 1e-12;
+    return Semantics::improvable(problem_.model, node.data.belief, node.value.value);
   }
 
   bool any_improvable() const {
@@ -390,9 +457,10 @@ class SaBPI {
       for (const auto& o : outcomes_)
         tree_.add_outcome(
             a, {x, occupancy, o.belief, o.code | observed_bit, mode(o.belief, occupancy)},
-            o.probability, score(o.belief));
+            o.probability, Semantics::leaf(model, o.belief));
     } else {
-      tree_.add_outcome(a, {x, occupancy, b, 0, mode(b, occupancy)}, 1.0, score(b));
+      tree_.add_outcome(a, {x, occupancy, b, 0, mode(b, occupancy)}, 1.0,
+                        Semantics::leaf(model, b));
     }
     tree_.backup(a);
     // New nodes join the subtree being grown; a guard starts a new mode.
@@ -445,8 +513,15 @@ class SaBPI {
     }
   };
   std::unordered_map<ModeKey, std::uint32_t, ModeKeyHash> mode_of_;
+  double value_ = 0;
   std::size_t node_cap_ = std::numeric_limits<std::size_t>::max();
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };
+
+/// \brief SaBPI: Sampling-based Bandit-guided Policy Iteration, Algorithms 1-3 of the paper:
+/// UCB-ST selects a policy subtree, k RRT-style Explore steps grow it, exact expectation
+/// backups keep the reported success probability a sound lower bound.
+template <Dynamics D, BeliefModel M, class S = UniformSampler<D>, class E = RrtExpander<D>>
+using SaBPI = BeliefTreePlanner<D, M, S, E, ExpectedSuccess, BanditSubtree>;
 
 }  // namespace sabpi

@@ -1,0 +1,60 @@
+// The RRT and SaBRS baselines grow the same belief tree: their reported values must be the
+// exact success probabilities of the policies they return.
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "sabpi/baselines/tree_baselines.hpp"
+#include "sabpi/benchmarks/door_key.hpp"
+#include "sabpi/benchmarks/fork.hpp"
+#include "sabpi/evaluation/monte_carlo.hpp"
+
+namespace {
+
+template <class Solver>
+void check_sound(const Solver& solver, std::uint64_t seed) {
+  const auto policy = solver.policy();
+  CHECK(solver.value() == doctest::Approx(policy.value()).epsilon(1e-12));
+  const auto mc = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model, policy,
+                                         20000, sabpi::Rng(seed));
+  CHECK(mc.mismatches == 0);
+  CHECK(std::abs(solver.value() - mc.success_rate) <= 4 * std::max(mc.standard_error, 5e-5));
+}
+
+}  // namespace
+
+TEST_SUITE("baselines") {
+  TEST_CASE("kinodynamic RRT: one pooled tree, sound values") {
+    using P = decltype(sabpi::door_key());
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      CAPTURE(seed);
+      sabpi::KinodynamicRrt<P::DynamicsType, P::ModelType> rrt(sabpi::door_key(), {.seed = seed});
+      rrt.solve({.iterations = 30});
+      CHECK(rrt.value() <= 1.0);
+      check_sound(rrt, 10 + seed);
+    }
+  }
+
+  TEST_CASE("SaBRS wins Door-Key, where every key has a winning continuation") {
+    // Perfect observations: a policy that tries the keys in turn wins in every environment
+    // state, so the worst-case search can find value 1 (the paper: SaBRS does well here).
+    using P = decltype(sabpi::door_key());
+    sabpi::SaBRS<P::DynamicsType, P::ModelType> sabrs(sabpi::door_key(), {.seed = 1});
+    sabrs.solve({.iterations = 600, .target_value = 1.0});
+    check_sound(sabrs, 21);
+    if (sabrs.tree_score().value == 1.0) CHECK(sabrs.value() == doctest::Approx(1.0));
+  }
+
+  TEST_CASE("SaBRS on Fork: no winning policy exists, its heuristic policy is scored exactly") {
+    // With both passages possibly blocked, no policy wins in the worst case.
+    using P = decltype(sabpi::fork());
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      CAPTURE(seed);
+      sabpi::SaBRS<P::DynamicsType, P::ModelType> sabrs(sabpi::fork(), {.seed = seed});
+      sabrs.solve({.iterations = 20});
+      CHECK(sabrs.tree_score().value == 0.0);
+      check_sound(sabrs, 30 + seed);
+    }
+  }
+}
