@@ -186,6 +186,25 @@ TEST_SUITE("ltlf") {
         std::length_error);
   }
 
+  TEST_CASE("dfa: a chain of 20 equivalences stays polynomial") {
+    std::string parity = "a20";
+    for (int i = 19; i >= 1; --i) {
+      std::string next = "a";
+      next += std::to_string(i);
+      next += " <-> (";
+      next += parity;
+      next += ')';
+      parity = std::move(next);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    // Parity of the first letter: accept, reject, and the initial state (3 states); under X,
+    // one more state to skip the first letter.
+    CHECK(ExplicitDfa::from_ltlf(parity).num_states() == 3);
+    CHECK(ExplicitDfa::from_ltlf("X(" + parity + ")").num_states() == 4);
+    CHECK(ExplicitDfa::from_ltlf("F(" + parity + ")").num_states() == 2);
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 5.0);
+  }
+
   TEST_CASE("binding: propositions to letter bits by name") {
     const ExplicitDfa dfa = ExplicitDfa::from_ltlf("(!door U correctkey) & F door");
     const sabpi::AtomBinding b = sabpi::bind_atoms(dfa, {"wrongkey", "correctkey", "door"});

@@ -73,6 +73,8 @@ TEST_SUITE("ltlf") {
       for (std::size_t n = 2; n <= 5; ++n) texts.push_back(pat::binary_chain(n, op));
     }
     for (std::size_t n = 1; n <= 7; ++n) texts.push_back(pat::next_chain(n));
+    texts.push_back("X(a <-> (b <-> (c <-> (d <-> e))))");
+    texts.push_back("G(a <-> X(b <-> WX(c <-> d)))");
     for (const char* t :
          {"X X X a", "WX WX WX a", "X WX X false", "WX X WX true", "X true", "WX false", "!X true",
           "G X true", "F WX false", "G(a -> WX b)", "G(a -> X b)", "X[!]", "true", "false", "a"}) {

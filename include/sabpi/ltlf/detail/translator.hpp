@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -159,7 +160,7 @@ class Translator {
                                   " atoms, but a letter (sabpi::Letter, 32 bits) holds at most 32");
     }
     for (std::size_t i = 0; i < atoms_.size(); ++i) atom_index_.emplace(atoms_[i], Id(i));
-    root_ = canonical(nnf(formula, true));
+    root_ = nnf(formula, true);
     false_leaf_ = sabpi::detail::dd_leaf(residue(FormulaStore::ff, false));
     true_leaf_ = sabpi::detail::dd_leaf(residue(FormulaStore::tt, true));
   }
@@ -433,52 +434,74 @@ class Translator {
     return out;
   }
 
-  const Dnf& dnf(Id f) {
-    if (auto it = dnf_memo_.find(f); it != dnf_memo_.end()) return it->second;
+  // The canonical DNF of f, or null when it has more than dnf_limit terms (a conjunction of
+  // disjunctions, e.g. a chain of <->, can have exponentially many).
+  static constexpr std::size_t dnf_limit = 256;
+
+  const Dnf* dnf(Id f) {
+    if (auto it = dnf_memo_.find(f); it != dnf_memo_.end()) {
+      return it->second.has_value() ? &*it->second : nullptr;
+    }
     const NNode n = store_.node(f);
-    Dnf out;
+    std::optional<Dnf> out(std::in_place);
     switch (n.op) {
       case NOp::ff:
         break;
       case NOp::tt:
-        out.push_back({});
+        out->push_back({});
         break;
       case NOp::disj:
         for (Id k : n.kids) {
-          const Dnf& d = dnf(k);
-          out.insert(out.end(), d.begin(), d.end());
+          const Dnf* d = dnf(k);
+          if (d == nullptr || out->size() + d->size() > 4 * dnf_limit) {
+            out.reset();
+            break;
+          }
+          out->insert(out->end(), d->begin(), d->end());
         }
-        out = absorb(std::move(out));
+        if (out) *out = absorb(std::move(*out));
         break;
       case NOp::conj:
-        out.push_back({});
+        out->push_back({});
         for (Id k : n.kids) {
-          const Dnf d = dnf(k);
+          const Dnf* d = dnf(k);
+          if (d == nullptr || out->size() * d->size() > 4 * dnf_limit) {
+            out.reset();
+            break;
+          }
           Dnf product;
-          for (const Term& a : out) {
-            for (const Term& b : d) {
+          for (const Term& x : *out) {
+            for (const Term& y : *d) {
               Term t;
-              std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(t));
+              std::set_union(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(t));
               if (consistent(t)) product.push_back(reduce(std::move(t)));
             }
           }
-          out = absorb(std::move(product));
-          if (out.empty()) break;
+          *out = absorb(std::move(product));
+          if (out->empty()) break;
         }
         break;
       default:
-        out.push_back({f});
+        out->push_back({f});
         break;
     }
-    return dnf_memo_.emplace(f, std::move(out)).first->second;
+    if (out && out->size() > dnf_limit) out.reset();
+    auto& slot = dnf_memo_.emplace(f, std::move(out)).first->second;
+    return slot.has_value() ? &*slot : nullptr;
   }
 
+  // The obligation in canonical form; one whose DNF is too large stays as it is (flattened,
+  // sorted), which keeps the translation polynomial on such formulas at the price of possibly
+  // more (unminimised) states.
   Id canonical(Id f) {
     if (auto it = canonical_memo_.find(f); it != canonical_memo_.end()) return it->second;
-    const Dnf d = dnf(f);
-    std::vector<Id> terms;
-    for (const Term& t : d) terms.push_back(store_.conj(t));
-    const Id out = store_.disj(std::move(terms));
+    const Dnf* d = dnf(f);
+    Id out = f;
+    if (d != nullptr) {
+      std::vector<Id> terms;
+      for (const Term& t : *d) terms.push_back(store_.conj(t));
+      out = store_.disj(std::move(terms));
+    }
     canonical_memo_.emplace(f, out);
     return out;
   }
@@ -635,7 +658,7 @@ class Translator {
   std::unordered_map<std::uint64_t, sabpi::detail::DdRef> or_memo_;
   std::unordered_map<Id, sabpi::detail::DdRef> step_memo_;
   std::unordered_map<sabpi::detail::DdRef, sabpi::detail::DdRef> transitions_memo_;
-  std::unordered_map<Id, Dnf> dnf_memo_;
+  std::unordered_map<Id, std::optional<Dnf>> dnf_memo_;
   std::unordered_map<Id, Id> canonical_memo_;
   std::unordered_map<std::uint64_t, bool> implies_memo_;
 
