@@ -23,7 +23,11 @@
 
 #include <nlohmann/json.hpp>
 #include <sabpi/automaton/explicit_dfa.hpp>
+#include <sabpi/baselines/tree_baselines.hpp>
 #include <sabpi/benchmarks/door_key.hpp>
+#include <sabpi/benchmarks/fork.hpp>
+#include <sabpi/benchmarks/priors.hpp>
+#include <sabpi/benchmarks/rock_sample.hpp>
 #include <sabpi/core/validation.hpp>
 #include <sabpi/evaluation/monte_carlo.hpp>
 #include <sabpi/io/policy_json.hpp>
@@ -41,6 +45,9 @@ constexpr double default_seconds = 10.0;
 
 struct PlanOptions {
   std::string env;
+  std::string algorithm = "sabpi";
+  std::optional<std::uint64_t> prior_seed;  // randomised prior (DESIGN §5)
+  std::string prior;                        // "paper", "paper-b" or empty
   std::uint64_t seed = 1;
   std::optional<std::uint64_t> iterations;
   std::optional<double> seconds;
@@ -108,10 +115,10 @@ std::string number(double x, int precision = 6) {
   return s.str();
 }
 
-/// Solves `problem` as the options say, prints the report, writes the policy file.
-template <class D, class M>
-int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
-  std::optional<sabpi::SaBPI<D, M>> solver;
+/// Solves `problem` with `Solver` as the options say, prints the report, writes the policy.
+template <class Solver, class D, class M>
+int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
+  std::optional<Solver> solver;
   try {
     solver.emplace(std::move(problem), opt.params);
   } catch (const sabpi::ValidationError& e) {
@@ -173,7 +180,8 @@ int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
   if (opt.report == "json") {
     nlohmann::ordered_json j;
     j["env"] = opt.env;
-    j["algorithm"] = "sabpi";
+    j["algorithm"] = opt.algorithm;
+    if (opt.prior_seed) j["prior_seed"] = *opt.prior_seed;
     j["seed"] = opt.seed;
     j["value"] = result.value;
     j["iterations"] = stats.iterations;
@@ -207,8 +215,9 @@ int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
   } else {
     const auto& p = opt.params;
     std::cout << "env          " << opt.env << '\n'
-              << "algorithm    sabpi (seed " << opt.seed << ", k " << p.k << ", c " << number(p.c)
-              << ", t_prop " << number(p.t_prop) << ", dt " << number(p.dt) << ")\n"
+              << "algorithm    " << opt.algorithm << " (seed " << opt.seed << ", k " << p.k
+              << ", c " << number(p.c) << ", t_prop " << number(p.t_prop) << ", dt " << number(p.dt)
+              << ")\n"
               << "value        " << number(result.value, 9)
               << " (exact success probability of the policy under the model)\n"
               << "iterations   " << stats.iterations << '\n'
@@ -238,6 +247,21 @@ int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
   return status;
 }
 
+/// Runs the algorithm the options name on `problem`.
+template <class D, class M>
+int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
+  if (opt.algorithm == "rrt")
+    return run_solver<sabpi::KinodynamicRrt<D, M>>(std::move(problem), opt);
+  if (opt.algorithm == "sabrs") return run_solver<sabpi::SaBRS<D, M>>(std::move(problem), opt);
+  return run_solver<sabpi::SaBPI<D, M>>(std::move(problem), opt);
+}
+
+/// The prior of n hidden booleans: randomised from --prior-seed, else `fallback`.
+std::vector<double> boolean_prior(const PlanOptions& o, std::size_t n,
+                                  const std::vector<double>& fallback) {
+  return o.prior_seed ? sabpi::random_boolean_prior(n, *o.prior_seed) : fallback;
+}
+
 /// One benchmark: its name, a line for --help, and what builds its problem and runs it.
 struct EnvEntry {
   std::string_view name;
@@ -254,7 +278,31 @@ sabpi::ExplicitDfa task(const char* formula) {
 constexpr std::array environments{
     EnvEntry{"door-key", "2-D single integrator, 3 keys, (!door U correctkey) & F door",
              [](const PlanOptions& o) {
-               return run_plan(sabpi::door_key(task(sabpi::door_key_task)), o);
+               sabpi::DoorKeyParams params;
+               if (o.prior_seed) {  // which key is correct: normalised random weights
+                 params.key_prior = sabpi::random_boolean_prior(3, *o.prior_seed);
+                 double sum = 0;
+                 for (double p : params.key_prior) sum += p;
+                 for (double& p : params.key_prior) p /= sum;
+               }
+               return run_plan(sabpi::door_key(task(sabpi::door_key_task), params), o);
+             }},
+    EnvEntry{"fork", "2nd-order car, two passages possibly blocked, !obs U exit",
+             [](const PlanOptions& o) {
+               sabpi::ForkParams params;
+               const auto prior = boolean_prior(o, 2, {params.left_blocked, params.right_blocked});
+               params.left_blocked = prior[0];
+               params.right_blocked = prior[1];
+               return run_plan(sabpi::fork(params), o);
+             }},
+    EnvEntry{"rock-sample", "car with fuel, 3 rocks, G fuel & (!sample U (sample & good))",
+             [](const PlanOptions& o) {
+               sabpi::RockSampleParams params;
+               params.good_prior =
+                   boolean_prior(o, 3,
+                                 o.prior == "paper-b" ? sabpi::rock_sample_paper_prior_b
+                                                      : sabpi::rock_sample_paper_prior_a);
+               return run_plan(sabpi::rock_sample(params), o);
              }},
 };
 
@@ -272,7 +320,8 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
     env_help += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
   auto* cmd = parent.add_subcommand(
       "plan",
-      "Solve a benchmark with SaBPI and report the exact success probability of the policy. "
+      "Solve a benchmark (with SaBPI unless --algorithm says otherwise) and report the exact "
+      "success probability of the policy. "
       "Progress goes to stderr, the report alone to stdout. Ctrl-C stops the solve after the "
       "current iteration and reports the policy so far.");
   auto opt = std::make_shared<PlanOptions>();
@@ -289,6 +338,20 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
   cmd->add_option("--env", opt->env, env_help)
       ->required()
       ->check(CLI::IsMember(environment_names()));
+  cmd->add_option("--algorithm", opt->algorithm,
+                  "sabpi (the paper's), rrt (kinodynamic RRT on the belief tree), sabrs "
+                  "(worst-case SaBRS)")
+      ->check(CLI::IsMember({"sabpi", "rrt", "sabrs"}))
+      ->capture_default_str();
+  auto* prior_seed = cmd->add_option("--prior-seed", opt->prior_seed,
+                                     "randomise the prior: each hidden boolean uniform in "
+                                     "[0.05, 0.95] from this seed (DESIGN §5)")
+                         ->check(at_least(0));
+  cmd->add_option("--prior", opt->prior,
+                  "paper: the paper's fixed prior (Rock-Sample [0.5, 0.6, 0.7]); paper-b: "
+                  "Rock-Sample's second, [0.2, 0.4, 0.9]")
+      ->check(CLI::IsMember({"paper", "paper-b"}))
+      ->excludes(prior_seed);
   cmd->add_option("--seed", opt->seed, "seed of the planner (and of --evaluate)")
       ->check(at_least(0))
       ->capture_default_str();
