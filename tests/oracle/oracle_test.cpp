@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "sabpi/automaton/explicit_dfa.hpp"
@@ -225,4 +226,30 @@ TEST_SUITE("oracle") {
       CHECK(sabpi_value(rock, seed, 100) <= rock_bound + 1e-9);
     }
   }
+}
+
+// The figures of docs/oracle.md, at the default resolutions (200 in 2-D, 64 in 3-D). Skipped
+// by default; run with
+//   build/tests/test_oracle -tc="oracle figures" --no-skip
+TEST_CASE("oracle figures" * doctest::skip()) {
+  auto row = [](const char* name, const auto& problem, sabpi::OracleParams params) {
+    const auto r = sabpi::oracle_upper_bound(problem, params);
+    std::printf("| %s | %d | %.10g | %zu | %zu | %zu | %zu | %zu | %.3f |\n", name, r.resolution,
+                r.value, r.cells, r.edges, r.states, r.beliefs, r.iterations, r.seconds);
+    CHECK(r.converged);
+  };
+  std::printf(
+      "| problem | voxels/axis | bound | cells | edges | states | beliefs | sweeps | s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  row("Door-Key", sabpi::door_key(), {});
+  row("Fork", sabpi::fork(), {});
+  row("Fork 0.3/0.6/0.9", sabpi::fork({.left_blocked = 0.3, .right_blocked = 0.6, .accuracy = 0.9}),
+      {});
+  row("Rock-Sample a", sabpi::rock_sample(), {});
+  row("Rock-Sample b", sabpi::rock_sample({.good_prior = sabpi::rock_sample_paper_prior_b}), {});
+  row("Rock-Sample 1 rock", sabpi::rock_sample({.good_prior = {0.6}, .rocks = {{6.0, 3.0}}}), {});
+  row("Rock-Sample 2 rocks",
+      sabpi::rock_sample({.good_prior = {0.5, 0.6}, .rocks = {{3.0, 7.0}, {6.0, 3.0}}}), {});
+  row("Fire Detection", sabpi::fire_detection(), {.dims = 3});
+  row("Fire Detection, tree labels", sabpi::fire_detection({.hard_trees = false}), {.dims = 3});
 }

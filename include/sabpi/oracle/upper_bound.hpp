@@ -31,8 +31,13 @@ struct OracleParams {
   /// The workspace coordinates: the first `dims` state coordinates (2 or 3), boxed by the
   /// problem's `sample_lower` / `sample_upper` on them.
   int dims = 2;
-  /// Voxels per axis of the workspace box (the grid step is (upper - lower) / resolution).
-  int resolution = 200;
+  /// Voxels per axis of the workspace box (the grid step is (upper - lower) / resolution);
+  /// 0 picks 200 in 2-D and 64 in 3-D (grid steps 0.05 m and 0.16 / 0.125 / 0.0625 m on the
+  /// benchmarks' workspaces).
+  int resolution = 0;
+
+  /// The resolution actually used.
+  int voxels_per_axis() const { return resolution > 0 ? resolution : dims == 3 ? 64 : 200; }
   /// Value iteration stops when no value changes by more than this in a sweep ...
   double tolerance = 1e-12;
   /// ... or after this many sweeps (then `converged` is false).
@@ -42,8 +47,8 @@ struct OracleParams {
 
   void validate() const {
     detail::require(dims == 2 || dims == 3, "oracle.dims", dims, "must be 2 or 3");
-    detail::require(resolution >= 1 && resolution <= 4096, "oracle.resolution", resolution,
-                    "must lie in [1, 4096]");
+    detail::require(resolution >= 0 && resolution <= 4096, "oracle.resolution", resolution,
+                    "must lie in [0, 4096] (0: the default for dims)");
     detail::require(tolerance >= 0, "oracle.tolerance", tolerance, "must be >= 0");
   }
 };
@@ -58,6 +63,7 @@ struct OracleResult {
   std::size_t iterations = 0;  ///< value-iteration sweeps
   bool converged = false;      ///< the last sweep changed no value by more than the tolerance
   std::size_t free_voxels = 0;
+  int resolution = 0;  ///< voxels per axis used
   double seconds = 0;  ///< wall time of the whole computation
 };
 
@@ -135,7 +141,7 @@ struct OracleSignatureHash {
 /// `oracle_upper_bound` walks.
 ///
 /// The workspace box (the problem's sampling box on the first `params.dims` coordinates) is cut
-/// into `params.resolution` voxels per axis. Each voxel is sampled at its centre and its
+/// into `params.voxels_per_axis()` voxels per axis. Each voxel is sampled at its centre and its
 /// corners (and the start voxel also at the start). A sample point is free iff
 /// `problem.dynamics.is_valid(embed(point))`; its signature is the pair (labeled regions,
 /// observation regions) containing `embed(point)`. A voxel is free iff any of its sample
@@ -150,7 +156,7 @@ OracleCellGraph oracle_cell_graph(const Problem& problem, Embed embed, const Ora
   const int d = params.dims;
   detail::require(problem.start.size() >= d, "oracle.dims", d,
                   "exceeds the state dimension " + std::to_string(problem.start.size()));
-  const auto n = static_cast<std::size_t>(params.resolution);
+  const auto n = static_cast<std::size_t>(params.voxels_per_axis());
   Eigen::VectorXd lo(d), step(d);
   for (int i = 0; i < d; ++i) {
     lo[i] = problem.sample_lower[i];
@@ -437,6 +443,7 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
   result.states = states.size();
   result.beliefs = model.num_beliefs();
   result.free_voxels = graph.free_voxels;
+  result.resolution = params.voxels_per_axis();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
