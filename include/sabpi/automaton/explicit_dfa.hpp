@@ -80,7 +80,8 @@ class ExplicitDfa {
   /// The atoms (as a mask of letter bits) that `q`'s transitions read.
   Letter relevant_atoms(AutomatonState q) const noexcept { return relevant_[q]; }
 
-  /// `q`'s outgoing transitions, grouped by target, in order of the smallest letter.
+  /// `q`'s outgoing transitions, grouped by target: one cube per path of its decision diagram
+  /// (few for typical tasks; exponential in the atoms for parity-like transitions).
   std::vector<Guard> guards(AutomatonState q) const {
     std::vector<Guard> out;
     collect(data_.roots[q], LetterCube{}, out);

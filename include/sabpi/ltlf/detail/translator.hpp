@@ -175,8 +175,8 @@ class Translator {
       roots_.push_back(transitions(step(formulas_[s])));
     }
     const std::vector<std::uint32_t> cls = minimise();
-    const std::size_t n_false = reachable_classes(cls, init_false).size();
-    const std::size_t n_true = reachable_classes(cls, init_true).size();
+    const std::size_t n_false = reachable_classes(cls, init_false).order.size();
+    const std::size_t n_true = reachable_classes(cls, init_true).order.size();
     return quotient(cls, n_true < n_false ? init_true : init_false);
   }
 
@@ -587,10 +587,15 @@ class Translator {
 
   // Classes reachable from `start`'s class, in breadth-first order of discovery (successors
   // in diagram order, low branch first).
-  std::vector<std::uint32_t> reachable_classes(const std::vector<std::uint32_t>& cls,
-                                               std::uint32_t start) const {
-    std::vector<std::uint32_t> rep;  // class -> representative state, or none
+  struct Reachable {
+    std::vector<std::uint32_t> order;            // classes, in order of discovery
+    std::vector<std::uint32_t> representatives;  // a state of each
+  };
+
+  Reachable reachable_classes(const std::vector<std::uint32_t>& cls, std::uint32_t start) const {
+    std::vector<std::uint32_t> rep;
     std::vector<std::uint32_t> order;
+    std::vector<std::uint32_t> seen(table_.size(), 0);
     std::vector<std::uint32_t> index(cls.size(), std::numeric_limits<std::uint32_t>::max());
     auto visit = [&](std::uint32_t s) {
       const std::uint32_t c = cls[s];
@@ -602,6 +607,7 @@ class Translator {
     visit(start);
     std::vector<sabpi::detail::DdRef> stack;
     for (std::size_t i = 0; i < order.size(); ++i) {
+      const auto stamp = static_cast<std::uint32_t>(i + 1);
       stack.assign(1, roots_[rep[i]]);
       while (!stack.empty()) {
         const sabpi::detail::DdRef r = stack.back();
@@ -610,18 +616,18 @@ class Translator {
           visit(sabpi::detail::dd_value(r));
           continue;
         }
+        if (seen[r] == stamp) continue;
+        seen[r] = stamp;
         const sabpi::detail::DdNode& node = table_.node(r);
         stack.push_back(node.hi);
         stack.push_back(node.lo);
       }
     }
-    representatives_ = std::move(rep);
-    return order;
+    return Reachable{std::move(order), std::move(rep)};
   }
 
   sabpi::detail::DfaData quotient(const std::vector<std::uint32_t>& cls, std::uint32_t start) {
-    const std::vector<std::uint32_t> order = reachable_classes(cls, start);
-    const std::vector<std::uint32_t> rep = representatives_;
+    const auto [order, rep] = reachable_classes(cls, start);
     std::vector<std::uint32_t> number(cls.size(), 0);
     for (std::size_t i = 0; i < order.size(); ++i) number[order[i]] = static_cast<std::uint32_t>(i);
     std::vector<std::uint32_t> state_number(cls.size());
@@ -668,7 +674,6 @@ class Translator {
   std::vector<sabpi::detail::DdRef> roots_;
   std::size_t explored_ = 0;
   sabpi::detail::DdTable table_;
-  mutable std::vector<std::uint32_t> representatives_;
 };
 
 }  // namespace sabpi::ltlf::detail
