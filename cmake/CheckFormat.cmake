@@ -3,11 +3,8 @@
 # Fails if any C++ file (*.hpp, *.cpp, *.h) is not in the style of SOURCE_DIR/.clang-format.
 # In a git work tree the files are the tracked ones (`git ls-files`); elsewhere (an exported
 # tarball) every such file outside build directories.
-foreach(_var SOURCE_DIR CLANG_FORMAT)
-  if(NOT DEFINED ${_var})
-    message(FATAL_ERROR "CheckFormat.cmake: -D${_var}=... is required")
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/ScriptHelpers.cmake")
+sabpi_require_vars(SOURCE_DIR CLANG_FORMAT)
 
 set(_files "")
 set(_in_git FALSE)

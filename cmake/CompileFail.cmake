@@ -3,11 +3,8 @@
 # A negative compile test: passes iff compiling SOURCE fails and the compiler's diagnostics match
 # the CMake regular expression on SOURCE's first line, `// expect-error: <regex>`. The regex
 # guards against the test passing for the wrong reason (a typo, a missing include).
-foreach(_var COMPILER SOURCE FLAGS)
-  if(NOT DEFINED ${_var})
-    message(FATAL_ERROR "CompileFail.cmake: -D${_var}=... is required")
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/ScriptHelpers.cmake")
+sabpi_require_vars(COMPILER SOURCE FLAGS)
 
 file(STRINGS "${SOURCE}" _first LIMIT_COUNT 1)
 if(NOT _first MATCHES "^[ \t]*//[ \t]*expect-error:[ \t]*(.*[^ \t\r])[ \t\r]*$")

@@ -5,11 +5,8 @@
 # as an AddressSanitizer + UndefinedBehaviorSanitizer build of the doctest suite only, builds it
 # with two jobs and runs its ctest. Incremental: a second run rebuilds only what changed.
 # -O1 keeps the doubled compile cost down while leaving the sanitizers' reports readable.
-foreach(_var SOURCE_DIR BINARY_DIR GENERATOR)
-  if(NOT DEFINED ${_var})
-    message(FATAL_ERROR "RunSanitizers.cmake: -D${_var}=... is required")
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/ScriptHelpers.cmake")
+sabpi_require_vars(SOURCE_DIR BINARY_DIR GENERATOR)
 
 set(_sanitize "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all")
 set(_configure
@@ -35,14 +32,7 @@ if(NOT DEFINED ENV{UBSAN_OPTIONS})
   set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
 endif()
 
-function(_run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE _rc COMMAND_ECHO STDOUT)
-  if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "failed (${_rc})")
-  endif()
-endfunction()
-
-_run(${_configure})
-_run("${CMAKE_COMMAND}" --build "${BINARY_DIR}" --parallel 2)
-_run("${CMAKE_CTEST_COMMAND}" --test-dir "${BINARY_DIR}" --output-on-failure --no-tests=error
+sabpi_run(${_configure})
+sabpi_run("${CMAKE_COMMAND}" --build "${BINARY_DIR}" --parallel 2)
+sabpi_run("${CMAKE_CTEST_COMMAND}" --test-dir "${BINARY_DIR}" --output-on-failure --no-tests=error
      --parallel 2)

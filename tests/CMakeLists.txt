@@ -8,6 +8,9 @@ find_package(doctest 2.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 include(doctest) # doctestConfig.cmake put its directory on CMAKE_MODULE_PATH
+# Discovery through sabpi's variant of doctest's script (cmake/DoctestAddTests.cmake): it copes
+# with any test case name and labels each test `unit` and its component.
+set(_DOCTEST_DISCOVER_TESTS_SCRIPT "${PROJECT_SOURCE_DIR}/cmake/DoctestAddTests.cmake")
 
 # The one doctest main every test executable links.
 add_library(sabpi_doctest_main STATIC doctest_main.cpp)
@@ -50,15 +53,8 @@ foreach(_dir IN LISTS _children)
             "SABPI_TEST_BINARY_DIR=\"${_scratch}\""
             "SABPI_MONA_EXECUTABLE=\"${SABPI_MONA_EXECUTABLE}\"")
   doctest_discover_tests(${_target} TEST_PREFIX "${_component}." WORKING_DIRECTORY "${_scratch}")
-  # Labels "unit" and the component, set after discovery on the list the discovery script
-  # defines: doctest 2.4.9's PROPERTIES cannot carry a list-valued LABELS.
-  set(_labels_script "${CMAKE_CURRENT_BINARY_DIR}/${_target}_labels.cmake")
-  file(CONFIGURE OUTPUT "${_labels_script}" @ONLY CONTENT [=[
-if(@_target@_TESTS)
-  set_tests_properties(${@_target@_TESTS} PROPERTIES LABELS "unit;@_component@")
-endif()
-]=])
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels_script}")
+  # Discovery runs after linking: relink (and so rediscover) when the script changes.
+  set_property(TARGET ${_target} APPEND PROPERTY LINK_DEPENDS "${_DOCTEST_DISCOVER_TESTS_SCRIPT}")
 endforeach()
 
 if(SABPI_COMPILE_TESTS)

@@ -5,17 +5,17 @@
 /// A hand-written list, one include per public header; internals under `sabpi/detail/` are
 /// never listed. Every header listed here also compiles on its own (tests/quality).
 
-#include <sabpi/automaton/explicit_dfa.hpp>
 #include <sabpi/automaton/atom_binding.hpp>
+#include <sabpi/automaton/explicit_dfa.hpp>
 #include <sabpi/bandit/ucb_st.hpp>
 #include <sabpi/baselines/tree_baselines.hpp>
 #include <sabpi/belief/environment.hpp>
 #include <sabpi/belief/po_hmm.hpp>
 #include <sabpi/belief/propositions.hpp>
 #include <sabpi/benchmarks/door_key.hpp>
+#include <sabpi/benchmarks/fork.hpp>
 #include <sabpi/benchmarks/priors.hpp>
 #include <sabpi/benchmarks/rock_sample.hpp>
-#include <sabpi/benchmarks/fork.hpp>
 #include <sabpi/concepts/concepts.hpp>
 #include <sabpi/core/validation.hpp>
 #include <sabpi/dynamics/dynamics.hpp>
@@ -24,8 +24,8 @@
 #include <sabpi/expander/rrt_expander.hpp>
 #include <sabpi/geometry/angles.hpp>
 #include <sabpi/geometry/region.hpp>
-#include <sabpi/io/policy_json.hpp>
 #include <sabpi/io/json_writer.hpp>
+#include <sabpi/io/policy_json.hpp>
 #include <sabpi/ltlf/ltlf.hpp>
 #include <sabpi/policy/policy.hpp>
 #include <sabpi/problem/problem.hpp>

@@ -44,6 +44,18 @@ TEST_SUITE("foundation") {
     CHECK(static_cast<sabpi::Letter>(-1) > 0);  // unsigned: a bitmask, shifts well defined
   }
 
+  // The name is the test: brackets, a semicolon and a comma must survive test discovery
+  // (cmake/DoctestAddTests.cmake) as one CTest entry that runs exactly this case.
+  TEST_CASE(
+      "a letter is a bitmask [bit k = atom k]; the union of labels is their or, one bit each") {
+    const sabpi::Letter a = 1U << 0;
+    const sabpi::Letter b = 1U << 1;
+    const sabpi::Letter obs = 1U << 31;
+    CHECK((a | b) == 3U);
+    CHECK((a | obs) == 0x80000001U);
+    CHECK(((a | b | obs) & b) != 0);
+  }
+
   TEST_CASE("a hand-written automaton for a U b accepts, traps and waits as worked out by hand") {
     const AUntilB dfa;
     // a, a, b: two waiting steps, then acceptance; later letters cannot leave the sink.

@@ -1,9 +1,6 @@
 # Helpers for the consumer-project drivers (cmake -P). Each driver starts in an empty WORK_DIR.
-foreach(_var SOURCE_DIR WORK_DIR GENERATOR CXX)
-  if(NOT DEFINED ${_var})
-    message(FATAL_ERROR "-D${_var}=... is required")
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/ScriptHelpers.cmake")
+sabpi_require_vars(SOURCE_DIR WORK_DIR GENERATOR CXX)
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
@@ -12,14 +9,6 @@ if(MAKE_PROGRAM)
   list(APPEND GENERATOR_ARGS "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}")
 endif()
 string(REPLACE "|" ";" EIGEN_INCLUDES "${EIGEN_INCLUDES}")
-
-# run(<command>...): runs it, echoes it, fails the test on a non-zero exit status.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE _rc COMMAND_ECHO STDOUT)
-  if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "failed (${_rc})")
-  endif()
-endfunction()
 
 # run_consumer(<exe>): runs the built consumer, which must exit 0 and say "sabpi consumer: ok".
 function(run_consumer exe)

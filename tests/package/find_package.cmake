@@ -4,10 +4,10 @@ set(_prefix "${WORK_DIR}/prefix")
 
 # A headers-only configuration of the source tree; --prefix differs from the configured
 # CMAKE_INSTALL_PREFIX on purpose: the installed package files must be relocatable.
-run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/sabpi-build" ${GENERATOR_ARGS}
+sabpi_run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/sabpi-build" ${GENERATOR_ARGS}
     -DSABPI_BUILD_TESTS=OFF -DSABPI_BUILD_BENCH=OFF -DSABPI_BUILD_EXAMPLES=OFF
     -DSABPI_BUILD_TOOLS=OFF "-DCMAKE_INSTALL_PREFIX=${WORK_DIR}/not-the-prefix")
-run("${CMAKE_COMMAND}" --install "${WORK_DIR}/sabpi-build" --prefix "${_prefix}")
+sabpi_run("${CMAKE_COMMAND}" --install "${WORK_DIR}/sabpi-build" --prefix "${_prefix}")
 foreach(_file include/sabpi/sabpi.hpp include/sabpi/concepts/concepts.hpp
               share/cmake/sabpi/sabpiConfig.cmake share/cmake/sabpi/sabpiConfigVersion.cmake
               share/cmake/sabpi/sabpiTargets.cmake share/pkgconfig/sabpi.pc)
@@ -17,10 +17,10 @@ foreach(_file include/sabpi/sabpi.hpp include/sabpi/concepts/concepts.hpp
 endforeach()
 
 # find_package: the consumer checks that it found this prefix and no other copy.
-run("${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_LIST_DIR}/find_package" -B "${WORK_DIR}/consumer"
+sabpi_run("${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_LIST_DIR}/find_package" -B "${WORK_DIR}/consumer"
     ${GENERATOR_ARGS} "-DCMAKE_PREFIX_PATH=${_prefix}" "-DSABPI_EXPECTED_PREFIX=${_prefix}"
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
-run("${CMAKE_COMMAND}" --build "${WORK_DIR}/consumer")
+sabpi_run("${CMAKE_COMMAND}" --build "${WORK_DIR}/consumer")
 run_consumer("${WORK_DIR}/consumer/consumer")
 
 # pkg-config: the flags name the installed include directory and Eigen's.
@@ -57,6 +57,6 @@ endforeach()
 if(NOT _found_sabpi OR NOT _found_eigen)
   message(FATAL_ERROR "pkg-config --cflags sabpi lacks -I${_want_include} or Eigen's directory")
 endif()
-run("${CXX}" -std=c++20 ${_cflags} "${CMAKE_CURRENT_LIST_DIR}/consumer_main.cpp"
+sabpi_run("${CXX}" -std=c++20 ${_cflags} "${CMAKE_CURRENT_LIST_DIR}/consumer_main.cpp"
     -o "${WORK_DIR}/pkg-config-consumer")
 run_consumer("${WORK_DIR}/pkg-config-consumer")

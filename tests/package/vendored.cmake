@@ -5,6 +5,6 @@ set(_includes "-I${WORK_DIR}/vendor/include")
 foreach(_inc IN LISTS EIGEN_INCLUDES)
   list(APPEND _includes "-I${_inc}")
 endforeach()
-run("${CXX}" -std=c++20 ${_includes} "${CMAKE_CURRENT_LIST_DIR}/consumer_main.cpp"
+sabpi_run("${CXX}" -std=c++20 ${_includes} "${CMAKE_CURRENT_LIST_DIR}/consumer_main.cpp"
     -o "${WORK_DIR}/consumer")
 run_consumer("${WORK_DIR}/consumer")
