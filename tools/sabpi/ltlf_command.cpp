@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <sabpi/ltlf/ltlf.hpp>
@@ -122,7 +124,13 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
       throw sabpi::cli::UsageError(
           "the table lists 2^|aps| letters per state: use --format dot beyond 24 atoms");
     }
-    const sabpi::ExplicitDfa dfa = sabpi::ltlf::to_dfa(formula);
+    std::optional<sabpi::ExplicitDfa> translated;
+    try {
+      translated.emplace(sabpi::ltlf::to_dfa(formula));
+    } catch (const std::invalid_argument& e) {
+      throw sabpi::cli::UsageError(e.what());  // e.g. more than 32 atoms
+    }
+    const sabpi::ExplicitDfa& dfa = *translated;
     if (opt->format == "dot") {
       write_dot(dfa, opt->formula, std::cout);
     } else {
