@@ -2,7 +2,6 @@
 // optionally checked by Monte-Carlo execution and exported as JSON (docs/policy-json.md).
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -22,20 +21,14 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <sabpi/automaton/explicit_dfa.hpp>
-#include <sabpi/baselines/tree_baselines.hpp>
-#include <sabpi/benchmarks/door_key.hpp>
-#include <sabpi/benchmarks/fork.hpp>
-#include <sabpi/benchmarks/priors.hpp>
-#include <sabpi/benchmarks/rock_sample.hpp>
 #include <sabpi/core/validation.hpp>
 #include <sabpi/evaluation/monte_carlo.hpp>
 #include <sabpi/io/policy_json.hpp>
-#include <sabpi/ltlf/ltlf.hpp>
 #include <sabpi/random/rng.hpp>
 #include <sabpi/solver/sabpi.hpp>
 
 #include "command_registry.hpp"
+#include "environments.hpp"
 #include "progress.hpp"
 
 namespace {
@@ -250,73 +243,16 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
 /// Runs the algorithm the options name on `problem`.
 template <class D, class M>
 int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
-  if (opt.algorithm == "rrt")
-    return run_solver<sabpi::KinodynamicRrt<D, M>>(std::move(problem), opt);
-  if (opt.algorithm == "sabrs") return run_solver<sabpi::SaBRS<D, M>>(std::move(problem), opt);
-  return run_solver<sabpi::SaBPI<D, M>>(std::move(problem), opt);
-}
-
-/// The prior of n hidden booleans: randomised from --prior-seed, else `fallback`.
-std::vector<double> boolean_prior(const PlanOptions& o, std::size_t n,
-                                  const std::vector<double>& fallback) {
-  return o.prior_seed ? sabpi::random_boolean_prior(n, *o.prior_seed) : fallback;
-}
-
-/// One benchmark: its name, a line for --help, and what builds its problem and runs it.
-struct EnvEntry {
-  std::string_view name;
-  std::string_view summary;
-  int (*run)(const PlanOptions&);
-};
-
-/// The minimal DFA of a benchmark's LTLf task.
-sabpi::ExplicitDfa task(const char* formula) {
-  return sabpi::ExplicitDfa::from_ltlf(formula);
-}
-
-// Adding a benchmark is one entry here: build its problem, hand it to run_plan.
-constexpr std::array environments{
-    EnvEntry{"door-key", "2-D single integrator, 3 keys, (!door U correctkey) & F door",
-             [](const PlanOptions& o) {
-               sabpi::DoorKeyParams params;
-               if (o.prior_seed) {  // which key is correct: normalised random weights
-                 params.key_prior = sabpi::random_boolean_prior(3, *o.prior_seed);
-                 double sum = 0;
-                 for (double p : params.key_prior) sum += p;
-                 for (double& p : params.key_prior) p /= sum;
-               }
-               return run_plan(sabpi::door_key(task(sabpi::door_key_task), params), o);
-             }},
-    EnvEntry{"fork", "2nd-order car, two passages possibly blocked, !obs U exit",
-             [](const PlanOptions& o) {
-               sabpi::ForkParams params;
-               const auto prior = boolean_prior(o, 2, {params.left_blocked, params.right_blocked});
-               params.left_blocked = prior[0];
-               params.right_blocked = prior[1];
-               return run_plan(sabpi::fork(params), o);
-             }},
-    EnvEntry{"rock-sample", "car with fuel, 3 rocks, G fuel & (!sample U (sample & good))",
-             [](const PlanOptions& o) {
-               sabpi::RockSampleParams params;
-               params.good_prior =
-                   boolean_prior(o, 3,
-                                 o.prior == "paper-b" ? sabpi::rock_sample_paper_prior_b
-                                                      : sabpi::rock_sample_paper_prior_a);
-               return run_plan(sabpi::rock_sample(params), o);
-             }},
-};
-
-std::vector<std::string> environment_names() {
-  std::vector<std::string> names;
-  for (const EnvEntry& e : environments) names.emplace_back(e.name);
-  return names;
+  return sabpi::cli::with_solver_type<D, M>(opt.algorithm, [&](auto solver) {
+    return run_solver<typename decltype(solver)::type>(std::move(problem), opt);
+  });
 }
 
 }  // namespace
 
 SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
   std::string env_help = "the benchmark to solve:";
-  for (const EnvEntry& e : environments)
+  for (const sabpi::cli::NamedEntry& e : sabpi::cli::environments())
     env_help += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
   auto* cmd = parent.add_subcommand(
       "plan",
@@ -337,11 +273,11 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
 
   cmd->add_option("--env", opt->env, env_help)
       ->required()
-      ->check(CLI::IsMember(environment_names()));
+      ->check(CLI::IsMember(sabpi::cli::environment_names()));
   cmd->add_option("--algorithm", opt->algorithm,
                   "sabpi (the paper's), rrt (kinodynamic RRT on the belief tree), sabrs "
                   "(worst-case SaBRS)")
-      ->check(CLI::IsMember({"sabpi", "rrt", "sabrs"}))
+      ->check(CLI::IsMember(sabpi::cli::algorithm_names()))
       ->capture_default_str();
   auto* prior_seed = cmd->add_option("--prior-seed", opt->prior_seed,
                                      "randomise the prior: each hidden boolean uniform in "
@@ -397,8 +333,8 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
     } catch (const sabpi::ValidationError& e) {
       throw as_usage_error(e);
     }
-    for (const EnvEntry& e : environments)
-      if (e.name == opt->env) return e.run(*opt);
-    throw sabpi::cli::UsageError("unknown --env '" + opt->env + "'");
+    return sabpi::cli::with_environment(opt->env, {opt->prior_seed, opt->prior}, [&](auto problem) {
+      return run_plan(std::move(problem), *opt);
+    });
   };
 });
