@@ -13,6 +13,7 @@
 #include <sabpi/belief/po_hmm.hpp>
 #include <sabpi/belief/propositions.hpp>
 #include <sabpi/benchmarks/door_key.hpp>
+#include <sabpi/benchmarks/fire_detection.hpp>
 #include <sabpi/benchmarks/fork.hpp>
 #include <sabpi/benchmarks/priors.hpp>
 #include <sabpi/benchmarks/rock_sample.hpp>

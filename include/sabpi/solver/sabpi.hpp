@@ -24,6 +24,7 @@
 #include "sabpi/problem/problem.hpp"
 #include "sabpi/random/rng.hpp"
 #include "sabpi/sampler/uniform_sampler.hpp"
+#include "sabpi/solver/belief_tree.hpp"
 #include "sabpi/tree/and_or_tree.hpp"
 
 namespace sabpi {
@@ -79,21 +80,6 @@ inline const char* to_string(StopReason r) {
   return "?";
 }
 
-/// What the solver counted.
-struct Statistics {
-  std::uint64_t iterations = 0;
-  std::uint64_t expansions = 0;         ///< Explore steps that added an action
-  std::uint64_t zero_length = 0;        ///< propagations invalid from the first step
-  std::uint64_t non_finite = 0;         ///< propagations discarded for NaN/Inf dynamics
-  std::uint64_t truncated = 0;          ///< propagations stopped early by an invalid state
-  std::uint64_t skipped = 0;            ///< selected nodes that had meanwhile reached value 1
-  std::uint64_t integration_steps = 0;  ///< calls to the dynamics' step
-  std::size_t nodes = 0;
-  std::size_t actions = 0;
-  std::size_t beliefs = 0;
-  std::size_t bytes = 0;  ///< tree, beliefs and index
-};
-
 /// Reported once per iteration to the progress callback.
 struct Progress {
   std::uint64_t iteration;
@@ -108,24 +94,6 @@ struct SolveResult {
   double seconds;
   Statistics statistics;
 };
-
-/// Node and action payloads of the belief tree.
-template <class State>
-struct BeliefNode {
-  State x;
-  RegionMask occupancy;
-  BeliefId belief;
-  std::uint32_t outcome;  ///< observation outcome code; bit 31 set when observed
-  std::uint32_t mode;     ///< dense id of the discrete state (belief, occupancy), see SaBPI::mode
-};
-
-template <class Control>
-struct ControlAction {
-  Control u;
-  std::uint32_t steps;
-};
-
-inline constexpr std::uint32_t observed_bit = 0x80000000U;
 
 /// Success probability, backed up as an exact expectation (SaBPI and the RRT baseline).
 /// Ties between equal values go to more expected task progress.
@@ -301,26 +269,8 @@ class BeliefTreePlanner {
 
   /// The best policy so far (greedy in the tree: argmax Q, or stop where stopping is best).
   PolicyType policy() const {
-    PolicyType out(problem_.start, params_.dt);
-    auto& nodes = out.nodes();
-    std::vector<NodeId> source{0};
-    nodes.push_back(make_policy_node(0, out));
-    for (std::size_t i = 0; i < source.size(); ++i) {
-      const auto& tn = tree_.node(source[i]);
-      if (tn.best == no_id) continue;
-      const auto& act = tree_.action(tn.best);
-      const auto [first, last] = tree_.children(tn.best);
-      nodes[i].acts = true;
-      nodes[i].u = act.data.u;
-      nodes[i].steps = act.data.steps;
-      nodes[i].first_child = static_cast<std::uint32_t>(nodes.size());
-      nodes[i].num_children = last - first;
-      for (NodeId c = first; c < last; ++c) {
-        source.push_back(c);
-        nodes.push_back(make_policy_node(c, out));
-      }
-    }
-    return out;
+    return extract_policy(tree_, problem_.model, problem_.start, params_.dt,
+                          [this](NodeId n) { return tree_.node(n).best; });
   }
 
   Statistics statistics() const {
@@ -412,35 +362,13 @@ class BeliefTreePlanner {
     }
     const Control u = sampler_.sample_control(rng_);
     const double t = sampler_.sample_duration(rng_, params_.t_prop);
-    const auto max_steps =
-        static_cast<std::uint32_t>(std::max(1.0, std::ceil(t / params_.dt - 1e-9)));
+    const std::uint32_t max_steps = steps_for(t, params_.dt);
 
     const BeliefNode<State> from = tree_.node(n).data;
     auto& model = problem_.model;
-    State x = from.x;
-    RegionMask occupancy = from.occupancy, observations = 0;
-    std::uint32_t steps = 0;
-    for (std::uint32_t i = 1; i <= max_steps; ++i) {
-      const State next = problem_.dynamics.step(x, u, params_.dt);
-      ++stats_.integration_steps;
-      if (!next.allFinite()) {
-        ++stats_.non_finite;
-        return;
-      }
-      if (!problem_.dynamics.is_valid(next)) {
-        ++stats_.truncated;
-        break;
-      }
-      x = next;
-      steps = i;
-      occupancy = model.occupancy(x);
-      observations = model.pending_observations(x, from.belief);
-      if (occupancy != from.occupancy || observations != 0) break;  // a guard
-    }
-    if (steps == 0) {
-      ++stats_.zero_length;
-      return;
-    }
+    const auto [x, occupancy, observations, steps] =
+        propagate(problem_.dynamics, model, from, u, max_steps, params_.dt, stats_);
+    if (steps == 0) return;
     ++stats_.expansions;
 
     BeliefId b = from.belief;
@@ -471,24 +399,6 @@ class BeliefTreePlanner {
       expander_.activate(m);
       if (local) expander_.add_local(c, x, m);
     }
-  }
-
-  typename PolicyType::Node make_policy_node(NodeId id, PolicyType& out) const {
-    const auto& tn = tree_.node(id);
-    const BeliefView view = problem_.model.belief(tn.data.belief);
-    typename PolicyType::Node pn;
-    pn.x = tn.data.x;
-    pn.probability = tn.weight;
-    pn.accepted = view.accepted;
-    pn.trapped = view.trapped;
-    pn.memory = view.memory;
-    pn.observed = (tn.data.outcome & observed_bit) != 0;
-    pn.outcome = tn.data.outcome & ~observed_bit;
-    pn.belief_offset = static_cast<std::uint32_t>(out.beliefs().size());
-    pn.belief_count = static_cast<std::uint32_t>(view.entries.size());
-    out.beliefs().insert(out.beliefs().end(), view.entries.begin(), view.entries.end());
-    pn.u = Control::Zero();
-    return pn;
   }
 
   Problem<D, M> problem_;

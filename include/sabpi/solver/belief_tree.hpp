@@ -1,0 +1,141 @@
+#pragma once
+/// \file
+/// What the belief-tree planners share: the tree's payloads, propagation of a control
+/// with guards (DESIGN §2), the statistics, and the extraction of a policy.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "sabpi/concepts/concepts.hpp"
+#include "sabpi/policy/policy.hpp"
+#include "sabpi/tree/and_or_tree.hpp"
+
+namespace sabpi {
+
+/// What the solver counted.
+struct Statistics {
+  std::uint64_t iterations = 0;
+  std::uint64_t expansions = 0;         ///< Explore steps that added an action
+  std::uint64_t zero_length = 0;        ///< propagations invalid from the first step
+  std::uint64_t non_finite = 0;         ///< propagations discarded for NaN/Inf dynamics
+  std::uint64_t truncated = 0;          ///< propagations stopped early by an invalid state
+  std::uint64_t skipped = 0;            ///< selected nodes that had meanwhile reached value 1
+  std::uint64_t integration_steps = 0;  ///< calls to the dynamics' step
+  std::size_t nodes = 0;
+  std::size_t actions = 0;
+  std::size_t beliefs = 0;
+  std::size_t bytes = 0;  ///< tree, beliefs and index
+};
+
+/// Node and action payloads of the belief tree.
+template <class State>
+struct BeliefNode {
+  State x;
+  RegionMask occupancy;
+  BeliefId belief;
+  std::uint32_t outcome;  ///< observation outcome code; bit 31 set when observed
+  std::uint32_t mode;     ///< dense id of the discrete state (belief, occupancy), see SaBPI::mode
+};
+
+template <class Control>
+struct ControlAction {
+  Control u;
+  std::uint32_t steps;
+};
+
+inline constexpr std::uint32_t observed_bit = 0x80000000U;
+
+/// The number of integration steps for a duration t in (0, T_prop]: ceil(t / dt), at least 1.
+inline std::uint32_t steps_for(double t, double dt) {
+  return static_cast<std::uint32_t>(std::max(1.0, std::ceil(t / dt - 1e-9)));
+}
+
+/// Where a propagation ended; `steps` = 0 means it was discarded.
+template <class State>
+struct Propagated {
+  State x;
+  RegionMask occupancy;
+  RegionMask observations;  ///< observation regions entered with their memory bit 0
+  std::uint32_t steps;
+};
+
+/// \brief Holds u from `from` for up to `max_steps` steps of dt, stopping at the first
+/// guard (a change of the occupied labeled regions, or a first observation). An invalid
+/// state stops it at the last valid one; a non-finite state discards it (steps = 0).
+template <Dynamics D, BeliefModel M>
+Propagated<typename D::State> propagate(const D& dynamics, const M& model,
+                                        const BeliefNode<typename D::State>& from,
+                                        const typename D::Control& u, std::uint32_t max_steps,
+                                        double dt, Statistics& stats) {
+  using State = typename D::State;
+  Propagated<State> out{from.x, from.occupancy, 0, 0};
+  for (std::uint32_t i = 1; i <= max_steps; ++i) {
+    const State next = dynamics.step(out.x, u, dt);
+    ++stats.integration_steps;
+    if (!next.allFinite()) {
+      ++stats.non_finite;
+      out.steps = 0;
+      return out;
+    }
+    if (!dynamics.is_valid(next)) {
+      ++stats.truncated;
+      break;
+    }
+    out.x = next;
+    out.steps = i;
+    out.occupancy = model.occupancy(out.x);
+    out.observations = model.pending_observations(out.x, from.belief);
+    if (out.occupancy != from.occupancy || out.observations != 0) break;  // a guard
+  }
+  if (out.steps == 0) ++stats.zero_length;
+  return out;
+}
+
+/// \brief The policy that follows `choose(n)` (an action id, or no_id to stop) from the root
+/// of a belief tree, with every outcome of each chosen action.
+template <class Tree, class M, class State, class Choose>
+auto extract_policy(const Tree& tree, const M& model, const State& start, double dt,
+                    Choose choose) {
+  using Control = decltype(tree.action(0).data.u);
+  Policy<State, Control> out(start, dt);
+  auto& nodes = out.nodes();
+  auto make = [&](NodeId id) {
+    const auto& tn = tree.node(id);
+    const BeliefView view = model.belief(tn.data.belief);
+    typename Policy<State, Control>::Node pn;
+    pn.x = tn.data.x;
+    pn.probability = tn.weight;
+    pn.accepted = view.accepted;
+    pn.trapped = view.trapped;
+    pn.memory = view.memory;
+    pn.observed = (tn.data.outcome & observed_bit) != 0;
+    pn.outcome = tn.data.outcome & ~observed_bit;
+    pn.belief_offset = static_cast<std::uint32_t>(out.beliefs().size());
+    pn.belief_count = static_cast<std::uint32_t>(view.entries.size());
+    out.beliefs().insert(out.beliefs().end(), view.entries.begin(), view.entries.end());
+    pn.u = Control::Zero();
+    return pn;
+  };
+  std::vector<NodeId> source{0};
+  nodes.push_back(make(0));
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const ActionId a = choose(source[i]);
+    if (a == no_id) continue;
+    const auto& act = tree.action(a);
+    const auto [first, last] = tree.children(a);
+    nodes[i].acts = true;
+    nodes[i].u = act.data.u;
+    nodes[i].steps = act.data.steps;
+    nodes[i].first_child = static_cast<std::uint32_t>(nodes.size());
+    nodes[i].num_children = last - first;
+    for (NodeId c = first; c < last; ++c) {
+      source.push_back(c);
+      nodes.push_back(make(c));
+    }
+  }
+  return out;
+}
+
+}  // namespace sabpi
