@@ -55,7 +55,7 @@ struct Limits {
   double target_value = std::numeric_limits<double>::infinity();
   std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
   std::size_t max_bytes = std::numeric_limits<std::size_t>::max();
-  std::stop_token stop;  ///< a stop request from another thread
+  std::stop_token stop = {};  ///< a stop request from another thread
 };
 
 enum class StopReason { target, iterations, time, nodes, memory, stop_request, exhausted };
