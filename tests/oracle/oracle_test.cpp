@@ -14,6 +14,9 @@
 #include "sabpi/benchmarks/fire_detection.hpp"
 #include "sabpi/benchmarks/fork.hpp"
 #include "sabpi/benchmarks/rock_sample.hpp"
+#include "sabpi/dynamics/integrated.hpp"
+#include "sabpi/dynamics/single_integrator.hpp"
+#include "sabpi/dynamics/with_obstacles.hpp"
 #include "sabpi/oracle/upper_bound.hpp"
 #include "sabpi/solver/sabpi.hpp"
 
@@ -59,6 +62,37 @@ double sabpi_value(const Problem& problem, std::uint64_t seed, std::uint64_t ite
   limits.iterations = iterations;
   solver.solve(limits);
   return solver.value();
+}
+
+// Door-Key's keys and door behind a wall across the whole workspace, y in [4, 5], with one
+// opening x in (gap_lo, gap_hi); thickness moves the wall's lower edge to 5 - thickness.
+struct WallWithGap {
+  double gap_lo = 0, gap_hi = 0, thickness = 1;
+  template <class S>
+  bool operator()(const S& x) const {
+    if (x[1] < 5 - thickness || x[1] > 5) return true;
+    return x[0] > gap_lo && x[0] < gap_hi;
+  }
+};
+using GapDynamics =
+    sabpi::WithObstacles<sabpi::Integrated<sabpi::SingleIntegrator<2>>, WallWithGap>;
+
+sabpi::Problem<GapDynamics, sabpi::DoorKeyModel<ExplicitDfa>> door_key_behind_wall(
+    WallWithGap wall) {
+  auto base = sabpi::door_key();
+  sabpi::SingleIntegratorParams<2> robot;
+  robot.position_lower = Eigen::Vector2d(0, 0);
+  robot.position_upper = Eigen::Vector2d(10, 10);
+  GapDynamics dynamics(
+      sabpi::Integrated<sabpi::SingleIntegrator<2>>(sabpi::SingleIntegrator<2>(robot)), wall);
+  return {"door-key-behind-wall", dynamics,         std::move(base.model), base.start,
+          base.sample_lower,      base.sample_upper};
+}
+
+// Fire Detection's bound, computed once (its 600000-state MDP takes about a second).
+const sabpi::OracleResult& fire_oracle() {
+  static const sabpi::OracleResult r = sabpi::oracle_upper_bound(sabpi::fire_detection(), spatial);
+  return r;
 }
 
 }  // namespace
@@ -190,7 +224,7 @@ TEST_SUITE("oracle") {
     // then exit A if P(some fire | reports) >= P(none | reports), else B:
     // sum over the 64 report vectors of max(P(fire, r), P(no fire, r)) = 0.9892334448
     // (exact rational arithmetic; no look, exit A: 1 - 0.65 * 0.16 * 0.11 = 0.98856).
-    const auto r = sabpi::oracle_upper_bound(sabpi::fire_detection(), spatial);
+    const auto& r = fire_oracle();
     CHECK(r.converged);
     CHECK(r.value == doctest::Approx(0.9892334448).epsilon(1e-9));
     CHECK(r.value > 1 - 0.65 * 0.16 * 0.11 + 1e-4);
@@ -212,6 +246,29 @@ TEST_SUITE("oracle") {
     CHECK_THROWS_AS(sabpi::oracle_upper_bound(problem, {.dims = 4}), sabpi::ValidationError);
   }
 
+  TEST_CASE("the stated limit: features thinner than the grid step") {
+    // The keys lie behind a wall, the start and the door in front of it. Without a way to a
+    // key the task fails (the door before the correct key traps): bound 0; through any
+    // opening: 1.
+    const auto wide = door_key_behind_wall({.gap_lo = 4.5, .gap_hi = 5.5});
+    CHECK(sabpi::oracle_upper_bound(wide, {.resolution = 40}).value ==
+          doctest::Approx(1.0).epsilon(1e-12));
+    // A 3 cm opening, x in (5, 5.03): at 100 voxels per axis (step 0.1 m) no sample point
+    // falls in it and the bound misses the connection (0, below the true relaxed value 1);
+    // at 500 (step 0.02 m) the corner column x = 5.02 lies in it and the bound is 1.
+    const auto narrow = door_key_behind_wall({.gap_lo = 5.0, .gap_hi = 5.03});
+    CHECK(sabpi::oracle_upper_bound(narrow, {.resolution = 100}).value == 0.0);
+    CHECK(sabpi::oracle_upper_bound(narrow, {.resolution = 500}).value ==
+          doctest::Approx(1.0).epsilon(1e-12));
+    // A closed wall: 1 m thick it separates the keys (0); 1 cm thick, y in [4.99, 5], it holds
+    // no whole layer of sample points, the voxels on both sides count as free and connect
+    // through it: the bound leaks (1 instead of 0), higher and still sound.
+    CHECK(sabpi::oracle_upper_bound(door_key_behind_wall({}), {.resolution = 40}).value == 0.0);
+    const auto thin = door_key_behind_wall({.thickness = 0.01});
+    CHECK(sabpi::oracle_upper_bound(thin, {.resolution = 100}).value ==
+          doctest::Approx(1.0).epsilon(1e-12));
+  }
+
   TEST_CASE("no sabpi value exceeds the bound") {
     const auto door = sabpi::door_key();
     const auto fork = sabpi::fork();
@@ -224,6 +281,13 @@ TEST_SUITE("oracle") {
       CHECK(sabpi_value(door, seed, 100) <= door_bound + 1e-9);
       CHECK(sabpi_value(fork, seed, 100) <= fork_bound + 1e-9);
       CHECK(sabpi_value(rock, seed, 100) <= rock_bound + 1e-9);
+    }
+    // Fire Detection: 15 iterations per seed (its 12-state quadcopter is slower to grow).
+    const auto fire = sabpi::fire_detection();
+    const double fire_bound = fire_oracle().value;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      CAPTURE(seed);
+      CHECK(sabpi_value(fire, seed, 15) <= fire_bound + 1e-9);
     }
   }
 }
