@@ -1,0 +1,756 @@
+// `sabpi bench`: the experiment grid of DESIGN §6 (environments x algorithms x trials), one CSV
+// row per run, shardable over machines (--shard i/n); `bench merge` joins shard CSVs and
+// `bench plot` draws the figures as SVG. docs/experiments.md has the recipes and the schema.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <sabpi/oracle/upper_bound.hpp>
+#include <sabpi/random/rng.hpp>
+#include <sabpi/solver/sabpi.hpp>
+
+#include "command_registry.hpp"
+#include "environments.hpp"
+#include "svg_plot.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using sabpi::cli::UsageError;
+
+constexpr std::string_view runs_header =
+    "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,seconds";
+constexpr std::string_view trace_header = "env,algorithm,trial,seconds,value";
+
+struct BenchOptions {
+  std::string envs = "all";
+  std::string algorithms = "all";
+  std::optional<std::uint64_t> trials;
+  std::optional<double> seconds;
+  std::optional<std::uint64_t> iterations;
+  std::string shard;
+  std::string csv;
+  std::string trace;
+  std::uint64_t base_seed = 1;
+  bool no_bound = false;
+  bool quiet = false;
+};
+
+struct MergeOptions {
+  std::vector<std::string> files;  // OUT IN1 IN2 ...
+};
+
+struct PlotOptions {
+  std::string csv;
+  std::string trace;
+  std::string out;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Numbers
+
+// The shortest text that reads back as exactly `x`.
+std::string exact(double x) {
+  char buf[64];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
+}
+
+std::string fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
+std::optional<std::uint64_t> parse_uint(std::string_view s) {
+  std::uint64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+std::optional<double> parse_double(std::string_view s) {
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+// An integer option's check, as `plan`'s: decimal digits only, at least `min`.
+CLI::Validator at_least(std::uint64_t min) {
+  return CLI::Validator(
+      [min](std::string& s) -> std::string {
+        const auto v = parse_uint(s);
+        if (!v || s[0] == '-' || *v < min)
+          return "must be an integer >= " + std::to_string(min) + ", got " + s;
+        return {};
+      },
+      "INT>=" + std::to_string(min));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The grid
+
+// SplitMix64's finaliser: a bijection that mixes every input bit into every output bit.
+std::uint64_t mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// The seed of one stream ("prior" or "planner") of a trial: a function of (base, trial) only,
+// so that every algorithm and every shard of a trial sees the same instance.
+std::uint64_t derived_seed(std::uint64_t base, std::uint64_t trial, std::uint64_t stream) {
+  return mix(mix(base ^ stream) + 0x9e3779b97f4a7c15ULL * (trial + 1));
+}
+constexpr std::uint64_t prior_stream = 0x7072696f72ULL;        // "prior"
+constexpr std::uint64_t planner_stream = 0x706c616e6e6572ULL;  // "planner"
+
+std::uint64_t prior_seed_of(std::uint64_t base, std::uint64_t trial) {
+  return derived_seed(base, trial, prior_stream);
+}
+std::uint64_t planner_seed_of(std::uint64_t base, std::uint64_t trial) {
+  return derived_seed(base, trial, planner_stream);
+}
+
+// Position of `name` in `names` (the canonical order), or names.size() if absent.
+std::size_t rank_of(const std::vector<std::string>& names, std::string_view name) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+// A comma-separated list of names, or "all": the selected names in canonical order.
+std::vector<std::string> select(const std::string& list, const std::vector<std::string>& known,
+                                const std::string& option) {
+  if (list == "all") return known;
+  std::set<std::size_t> chosen;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string name = list.substr(begin, end - begin);
+    const std::size_t rank = rank_of(known, name);
+    if (rank == known.size()) {
+      std::string all;
+      for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
+      throw UsageError(option + ": unknown name '" + name + "' (known: " + all + ", or all)");
+    }
+    chosen.insert(rank);
+    if (end == list.size()) break;
+    begin = end + 1;
+  }
+  std::vector<std::string> out;
+  for (std::size_t r : chosen) out.push_back(known[r]);
+  return out;
+}
+
+struct Shard {
+  std::uint64_t index = 1;  // 1-based
+  std::uint64_t count = 1;
+};
+
+// "i/n" with 1 <= i <= n, else an error message.
+std::string shard_error(const std::string& s, Shard* out = nullptr) {
+  const std::size_t slash = s.find('/');
+  const auto i = slash == std::string::npos ? std::nullopt : parse_uint(s.substr(0, slash));
+  const auto n = slash == std::string::npos ? std::nullopt : parse_uint(s.substr(slash + 1));
+  if (!i || !n || *n == 0 || *i == 0 || *i > *n)
+    return "must be i/n with 1 <= i <= n (e.g. 3/8), got " + s;
+  if (out != nullptr) *out = {*i, *n};
+  return {};
+}
+
+struct GridRun {
+  std::size_t index;  // position in the whole grid, 0-based
+  std::uint64_t trial;
+  std::string env;
+  std::string algorithm;
+};
+
+// for trial, for env, for algorithm: the runs of the grid that `shard` keeps.
+std::vector<GridRun> grid(std::uint64_t trials, const std::vector<std::string>& envs,
+                          const std::vector<std::string>& algorithms, Shard shard) {
+  std::vector<GridRun> runs;
+  std::size_t index = 0;
+  for (std::uint64_t t = 0; t < trials; ++t)
+    for (const auto& e : envs)
+      for (const auto& a : algorithms) {
+        if (index % shard.count == shard.index - 1) runs.push_back({index, t, e, a});
+        ++index;
+      }
+  return runs;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Progress on stderr: `run i/N env algorithm trial t  value v`. On a terminal the line redraws
+// in place (at most 10 times a second) while a run goes on; otherwise one plain line per
+// finished run, so that a Slurm log has a line per run and no carriage returns.
+
+class RunProgress {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit RunProgress(bool enabled)
+      : enabled_(enabled), interactive_(::isatty(::fileno(stderr)) != 0) {}
+  RunProgress(const RunProgress&) = delete;
+  RunProgress& operator=(const RunProgress&) = delete;
+  ~RunProgress() { finish(); }
+
+  void start(std::string prefix) {
+    prefix_ = std::move(prefix);
+    last_ = {};
+  }
+  void update(double value, double seconds) {
+    if (!enabled_ || !interactive_) return;
+    const Clock::time_point now = Clock::now();
+    if (last_ != Clock::time_point{} && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    draw(prefix_ + "  value " + fixed(value, 6) + "  " + fixed(seconds, 1) + "s");
+  }
+  void done(const std::string& status) {
+    if (!enabled_) return;
+    const std::string text = prefix_ + "  " + status;
+    if (interactive_) {
+      draw(text);
+    } else {
+      std::fprintf(stderr, "%s\n", text.c_str());
+      std::fflush(stderr);
+    }
+  }
+  // A message on a line of its own.
+  void note(const std::string& text) {
+    if (interactive_ && width_ > 0) {
+      std::fputc('\n', stderr);
+      width_ = 0;
+    }
+    std::fprintf(stderr, "%s\n", text.c_str());
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && interactive_ && width_ > 0) std::fputc('\n', stderr);
+    width_ = 0;
+    std::fflush(stderr);
+  }
+
+ private:
+  void draw(const std::string& text) {
+    std::string line = '\r' + text;
+    if (text.size() < width_) line.append(width_ - text.size(), ' ');
+    width_ = text.size();
+    std::fputs(line.c_str(), stderr);
+    std::fflush(stderr);
+  }
+
+  bool enabled_;
+  bool interactive_;
+  std::string prefix_;
+  Clock::time_point last_{};
+  std::size_t width_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// One run
+
+struct RunResult {
+  double value = 0;
+  std::uint64_t iterations = 0;
+  std::size_t nodes = 0;
+  double seconds = 0;
+  std::vector<std::pair<double, double>> trace;  // (seconds, value)
+};
+
+template <class Solver, class D, class M>
+RunResult solve_with(sabpi::Problem<D, M> problem, const sabpi::SolverParams& params,
+                     const sabpi::Limits& limits, RunProgress& progress) {
+  Solver solver(std::move(problem), params);
+  RunResult r;
+  double best = solver.value();
+  r.trace.emplace_back(0.0, best);
+  const sabpi::SolveResult result = solver.solve(limits, [&](const sabpi::Progress& p) {
+    if (p.value > best) {
+      best = p.value;
+      r.trace.emplace_back(p.seconds, p.value);
+    }
+    progress.update(p.value, p.seconds);
+  });
+  r.value = solver.value();
+  r.iterations = result.statistics.iterations;
+  r.nodes = result.statistics.nodes;
+  r.seconds = result.seconds;
+  if (r.value > best) r.trace.emplace_back(result.seconds, r.value);
+  r.trace.emplace_back(result.seconds, r.value);  // the end of the run
+  return r;
+}
+
+RunResult run_one(const GridRun& run, std::uint64_t prior_seed, const sabpi::SolverParams& params,
+                  const sabpi::Limits& limits, RunProgress& progress) {
+  return sabpi::cli::with_environment(run.env, {prior_seed, {}}, [&](auto problem) {
+    using P = decltype(problem);
+    using D = typename P::DynamicsType;
+    using M = typename P::ModelType;
+    return sabpi::cli::with_solver_type<D, M>(run.algorithm, [&](auto solver) {
+      return solve_with<typename decltype(solver)::type>(std::move(problem), params, limits,
+                                                         progress);
+    });
+  });
+}
+
+double oracle_bound(const std::string& env, std::uint64_t prior_seed) {
+  return sabpi::cli::with_environment(
+      env, {prior_seed, {}}, [](auto problem) { return sabpi::oracle_upper_bound(problem).value; });
+}
+
+std::ofstream open_output(const std::string& path) {
+  std::ofstream out(path, std::ios::out | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  return out;
+}
+
+int run_grid(const BenchOptions& opt) {
+  if (opt.csv.empty()) throw UsageError("--csv FILE is required (or: bench merge, bench plot)");
+  if (!opt.trials) throw UsageError("--trials N is required");
+  if (!opt.seconds && !opt.iterations)
+    throw UsageError("one of --time or --iterations is required");
+  const auto envs = select(opt.envs, sabpi::cli::environment_names(), "--envs");
+  const auto algorithms = select(opt.algorithms, sabpi::cli::algorithm_names(), "--algorithms");
+  Shard shard;
+  if (!opt.shard.empty()) {
+    const std::string error = shard_error(opt.shard, &shard);
+    if (!error.empty()) throw UsageError("--shard: " + error);
+  }
+  const auto runs = grid(*opt.trials, envs, algorithms, shard);
+
+  sabpi::Limits limits;
+  if (opt.iterations) limits.iterations = *opt.iterations;
+  if (opt.seconds) limits.seconds = *opt.seconds;
+  limits.target_value = 1.0;  // nothing beats a sure success
+
+  std::ofstream csv = open_output(opt.csv);
+  csv << runs_header << '\n';
+  std::ofstream trace;
+  if (!opt.trace.empty()) {
+    trace = open_output(opt.trace);
+    trace << trace_header << '\n';
+  }
+
+  std::map<std::pair<std::string, std::uint64_t>, double> bounds;  // (env, prior_seed)
+  RunProgress progress(!opt.quiet);
+  int failed = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const GridRun& run = runs[i];
+    const std::uint64_t prior_seed = prior_seed_of(opt.base_seed, run.trial);
+    sabpi::SolverParams params;
+    params.seed = planner_seed_of(opt.base_seed, run.trial);
+    progress.start("run " + std::to_string(i + 1) + "/" + std::to_string(runs.size()) + " " +
+                   run.env + " " + run.algorithm + " trial " + std::to_string(run.trial));
+    std::string bound;
+    try {
+      if (!opt.no_bound) {
+        auto [it, fresh] = bounds.try_emplace({run.env, prior_seed}, 0.0);
+        if (fresh) it->second = oracle_bound(run.env, prior_seed);
+        bound = exact(it->second);
+      }
+      const RunResult r = run_one(run, prior_seed, params, limits, progress);
+      csv << run.env << ',' << run.algorithm << ',' << run.trial << ',' << params.seed << ','
+          << prior_seed << ',' << (opt.seconds ? exact(*opt.seconds) : "") << ',' << exact(r.value)
+          << ',' << bound << ',' << r.iterations << ',' << r.nodes << ',' << fixed(r.seconds, 6)
+          << '\n';
+      csv.flush();
+      if (trace.is_open()) {
+        for (const auto& [s, v] : r.trace)
+          trace << run.env << ',' << run.algorithm << ',' << run.trial << ',' << fixed(s, 6) << ','
+                << exact(v) << '\n';
+        trace.flush();
+      }
+      if (!csv || (trace.is_open() && !trace))
+        throw std::runtime_error("could not write the CSV output");
+      progress.done("value " + fixed(r.value, 6) + "  " + fixed(r.seconds, 1) + "s");
+    } catch (const UsageError&) {
+      throw;
+    } catch (const std::exception& e) {
+      ++failed;
+      progress.done("FAILED");
+      progress.note("sabpi bench: error: run " + std::to_string(i + 1) + " (" + run.env + " " +
+                    run.algorithm + " trial " + std::to_string(run.trial) + "): " + e.what());
+      if (!csv) break;  // the output itself is broken: nothing more can be recorded
+    }
+  }
+  progress.finish();
+  if (failed > 0) {
+    std::cerr << "sabpi bench: " << failed << " of " << runs.size()
+              << " runs failed; their rows are missing from " << opt.csv << '\n';
+    return sabpi::cli::exit_failure;
+  }
+  return sabpi::cli::exit_success;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CSV files: reading, merging
+
+struct CsvFile {
+  std::string path;
+  std::string header;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> lines;  // the rows as read
+
+  std::size_t column(std::string_view name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end())
+      throw UsageError("'" + path + "' has no column '" + std::string(name) + "'");
+    return static_cast<std::size_t>(it - columns.begin());
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = std::min(line.find(',', begin), line.size());
+    fields.push_back(line.substr(begin, end - begin));
+    if (end == line.size()) return fields;
+    begin = end + 1;
+  }
+}
+
+CsvFile read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("cannot read '" + path + "': " + std::strerror(errno));
+  CsvFile f;
+  f.path = path;
+  std::string line;
+  if (!std::getline(in, line)) throw UsageError("'" + path + "' is empty (no header)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  f.header = line;
+  f.columns = split(line);
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    auto fields = split(line);
+    if (fields.size() != f.columns.size())
+      throw UsageError("'" + path + "' line " + std::to_string(n) + ": " +
+                       std::to_string(fields.size()) + " fields, the header has " +
+                       std::to_string(f.columns.size()));
+    f.rows.push_back(std::move(fields));
+    f.lines.push_back(line);
+  }
+  return f;
+}
+
+// The sort key of a row: (trial, env, algorithm) in grid order; unknown names after the
+// known ones, by name.
+struct RowKey {
+  std::uint64_t trial;
+  std::size_t env_rank;
+  std::string env;
+  std::size_t algorithm_rank;
+  std::string algorithm;
+  auto tie() const { return std::tie(trial, env_rank, env, algorithm_rank, algorithm); }
+  bool operator<(const RowKey& o) const { return tie() < o.tie(); }
+  bool operator==(const RowKey& o) const { return tie() == o.tie(); }
+  std::string str() const { return env + " " + algorithm + " trial " + std::to_string(trial); }
+};
+
+RowKey key_of(const CsvFile& f, const std::vector<std::string>& row, std::size_t line) {
+  static const auto envs = sabpi::cli::environment_names();
+  static const auto algorithms = sabpi::cli::algorithm_names();
+  const std::string& env = row[f.column("env")];
+  const std::string& algorithm = row[f.column("algorithm")];
+  const auto trial = parse_uint(row[f.column("trial")]);
+  if (!trial)
+    throw UsageError("'" + f.path + "' row " + std::to_string(line + 1) + ": bad trial '" +
+                     row[f.column("trial")] + "'");
+  return {*trial, rank_of(envs, env), env, rank_of(algorithms, algorithm), algorithm};
+}
+
+int run_merge(const MergeOptions& opt) {
+  if (opt.files.size() < 2) throw UsageError("usage: sabpi bench merge OUT.csv IN.csv...");
+  const std::string& out_path = opt.files.front();
+  std::vector<CsvFile> inputs;
+  for (std::size_t i = 1; i < opt.files.size(); ++i) inputs.push_back(read_csv(opt.files[i]));
+  const std::string& header = inputs.front().header;
+  if (header != runs_header && header != trace_header)
+    throw UsageError("'" + inputs.front().path + "' is neither a bench CSV nor a trace CSV");
+  const bool is_trace = header == trace_header;
+
+  struct Row {
+    RowKey key;
+    std::size_t input;
+    std::size_t order;
+    const std::string* line;
+  };
+  std::vector<Row> rows;
+  std::map<RowKey, std::size_t> owner;  // key -> input file that has it
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const CsvFile& f = inputs[i];
+    if (f.header != header)
+      throw UsageError("'" + f.path + "' has another header than '" + inputs.front().path + "'");
+    for (std::size_t r = 0; r < f.rows.size(); ++r) {
+      RowKey key = key_of(f, f.rows[r], r);
+      const auto [it, fresh] = owner.try_emplace(key, i);
+      // A run's row appears once; a trace has many rows per run, all from one file.
+      if (!fresh && (!is_trace || it->second != i))
+        throw UsageError("duplicate run " + key.str() + " in '" + inputs[it->second].path +
+                         "' and '" + f.path + "'");
+      rows.push_back({std::move(key), i, rows.size(), &f.lines[r]});
+    }
+  }
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Row& a, const Row& b) { return a.key < b.key; });
+  std::ofstream out = open_output(out_path);
+  out << header << '\n';
+  for (const Row& r : rows) out << *r.line << '\n';
+  out.close();
+  if (!out) throw std::runtime_error("could not write '" + out_path + "'");
+  std::cout << "merged " << rows.size() << (is_trace ? " trace rows" : " runs") << " from "
+            << inputs.size() << " files into " << out_path << '\n';
+  return sabpi::cli::exit_success;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plots
+
+double number_at(const CsvFile& f, const std::vector<std::string>& row, std::size_t column,
+                 std::size_t line) {
+  const auto v = parse_double(row[column]);
+  if (!v)
+    throw UsageError("'" + f.path + "' row " + std::to_string(line + 1) + ": bad number '" +
+                     row[column] + "' in column " + f.columns[column]);
+  return *v;
+}
+
+// Names in grid order (known first, in canonical order; then the others by name).
+std::vector<std::string> ordered(const std::set<std::string>& names,
+                                 const std::vector<std::string>& known) {
+  std::vector<std::string> out(names.begin(), names.end());
+  std::stable_sort(out.begin(), out.end(), [&](const std::string& a, const std::string& b) {
+    return rank_of(known, a) < rank_of(known, b);
+  });
+  return out;
+}
+
+std::string algorithm_color(const std::string& algorithm) {
+  return sabpi::cli::svg::color(rank_of(sabpi::cli::algorithm_names(), algorithm));
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::out | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("could not write '" + path.string() + "'");
+  std::cout << "wrote " << path.string() << '\n';
+}
+
+// values.svg and ratio.svg from the runs CSV.
+void plot_runs(const CsvFile& f, const fs::path& dir) {
+  const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm"),
+                    value_c = f.column("value"), bound_c = f.column("upper_bound");
+  std::set<std::string> env_set, alg_set;
+  for (const auto& row : f.rows) {
+    env_set.insert(row[env_c]);
+    alg_set.insert(row[alg_c]);
+  }
+  const auto envs = ordered(env_set, sabpi::cli::environment_names());
+  const auto algorithms = ordered(alg_set, sabpi::cli::algorithm_names());
+  std::map<std::pair<std::string, std::string>, std::vector<double>> values, ratios;
+  bool any_bound = false;
+  double max_ratio = 1;
+  for (std::size_t r = 0; r < f.rows.size(); ++r) {
+    const auto& row = f.rows[r];
+    const double v = number_at(f, row, value_c, r);
+    values[{row[env_c], row[alg_c]}].push_back(v);
+    if (row[bound_c].empty()) continue;
+    const double b = number_at(f, row, bound_c, r);
+    any_bound = true;
+    if (b > 0) {
+      ratios[{row[env_c], row[alg_c]}].push_back(v / b);
+      max_ratio = std::max(max_ratio, v / b);
+    }
+  }
+  const auto panels = [&](auto& by_cell) {
+    std::vector<sabpi::cli::svg::BoxPanel> out;
+    for (const auto& e : envs) {
+      sabpi::cli::svg::BoxPanel p{e, {}};
+      for (const auto& a : algorithms) p.groups.push_back({a, algorithm_color(a), by_cell[{e, a}]});
+      out.push_back(std::move(p));
+    }
+    return out;
+  };
+  write_file(dir / "values.svg",
+             sabpi::cli::svg::box_figure("Success probability of the returned policy",
+                                         panels(values), "exact success probability", 0, 1));
+  if (any_bound) {
+    write_file(dir / "ratio.svg", sabpi::cli::svg::box_figure("Value over the oracle upper bound",
+                                                              panels(ratios), "value / upper bound",
+                                                              0, std::ceil(max_ratio * 10) / 10));
+  } else {
+    std::cout << "no ratio.svg: the upper_bound column is empty\n";
+  }
+}
+
+// anytime.svg from the trace CSV: per (env, algorithm) the median over runs of the best value
+// so far, with the interquartile band, against time.
+void plot_trace(const CsvFile& f, const fs::path& dir) {
+  const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm"),
+                    trial_c = f.column("trial"), s_c = f.column("seconds"),
+                    value_c = f.column("value");
+  using Curve = std::vector<std::pair<double, double>>;
+  std::map<std::pair<std::string, std::string>, std::map<std::string, Curve>> curves;
+  std::set<std::string> env_set, alg_set;
+  for (std::size_t r = 0; r < f.rows.size(); ++r) {
+    const auto& row = f.rows[r];
+    env_set.insert(row[env_c]);
+    alg_set.insert(row[alg_c]);
+    curves[{row[env_c], row[alg_c]}][row[trial_c]].emplace_back(number_at(f, row, s_c, r),
+                                                                number_at(f, row, value_c, r));
+  }
+  const auto envs = ordered(env_set, sabpi::cli::environment_names());
+  const auto algorithms = ordered(alg_set, sabpi::cli::algorithm_names());
+  std::vector<sabpi::cli::svg::LinePanel> panels;
+  for (const auto& e : envs) {
+    double end = 0;
+    for (const auto& a : algorithms)
+      for (const auto& [trial, curve] : curves[{e, a}])
+        for (const auto& pt : curve) end = std::max(end, pt.first);
+    if (!(end > 0)) end = 1e-3;
+    constexpr int samples = 200;
+    sabpi::cli::svg::LinePanel panel{e, {}};
+    for (const auto& a : algorithms) {
+      auto& runs = curves[{e, a}];
+      if (runs.empty()) continue;
+      for (auto& [trial, curve] : runs) std::stable_sort(curve.begin(), curve.end());
+      sabpi::cli::svg::Series s{a, algorithm_color(a), {}, {}, {}};
+      for (int k = 0; k <= samples; ++k) {
+        const double t = end * k / samples;
+        std::vector<double> at;  // each run's best value by time t (its last value after it ends)
+        for (const auto& [trial, curve] : runs) {
+          double v = curve.front().second;
+          for (const auto& [s_, v_] : curve)
+            if (s_ <= t) v = std::max(v, v_);
+          at.push_back(v);
+        }
+        std::sort(at.begin(), at.end());
+        s.points.emplace_back(t, sabpi::cli::svg::quantile(at, 0.5));
+        s.band_low.emplace_back(t, sabpi::cli::svg::quantile(at, 0.25));
+        s.band_high.emplace_back(t, sabpi::cli::svg::quantile(at, 0.75));
+      }
+      panel.series.push_back(std::move(s));
+    }
+    panels.push_back(std::move(panel));
+  }
+  write_file(dir / "anytime.svg",
+             sabpi::cli::svg::line_figure("Anytime value: median over trials (band: quartiles)",
+                                          panels, "seconds", "success probability", 0, 1));
+}
+
+int run_plot(const PlotOptions& opt) {
+  const CsvFile runs = read_csv(opt.csv);
+  if (runs.header != runs_header) throw UsageError("'" + opt.csv + "' is not a bench CSV");
+  std::optional<CsvFile> trace;
+  if (!opt.trace.empty()) {
+    trace = read_csv(opt.trace);
+    if (trace->header != trace_header)
+      throw UsageError("'" + opt.trace + "' is not a bench trace CSV");
+  }
+  std::error_code ec;
+  fs::create_directories(opt.out, ec);
+  if (ec) throw std::runtime_error("cannot create '" + opt.out + "': " + ec.message());
+  plot_runs(runs, opt.out);
+  if (trace)
+    plot_trace(*trace, opt.out);
+  else
+    std::cout << "no anytime.svg: no --trace given\n";
+  return sabpi::cli::exit_success;
+}
+
+}  // namespace
+
+SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
+  auto* cmd = parent.add_subcommand(
+      "bench",
+      "Run the experiment grid (for trial, for env, for algorithm) and write one CSV row per "
+      "run; every algorithm of a trial plans on the same randomised prior. --shard i/n keeps "
+      "every n-th run, for job arrays; 'bench merge' joins the shards, 'bench plot' draws "
+      "the figures. See docs/experiments.md.");
+  auto opt = std::make_shared<BenchOptions>();
+  std::string env_help = "comma-separated environments, or all:";
+  for (const auto& e : sabpi::cli::environments())
+    env_help += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
+  std::string alg_help = "comma-separated algorithms, or all:";
+  for (const auto& a : sabpi::cli::algorithms)
+    alg_help += "\n  " + std::string(a.name) + ": " + std::string(a.summary);
+  const CLI::Validator positive_seconds(
+      [](std::string& s) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(s, v) || !std::isfinite(v) || v <= 0)
+          return "must be a finite number > 0, got " + s;
+        return {};
+      },
+      "SECONDS>0");
+  const CLI::Validator shard_check([](std::string& s) { return shard_error(s); }, "i/n");
+
+  cmd->add_option("--envs", opt->envs, env_help)->capture_default_str();
+  cmd->add_option("--algorithms", opt->algorithms, alg_help)->capture_default_str();
+  cmd->add_option("--trials", opt->trials, "number of trials (randomised priors)")
+      ->check(at_least(1));
+  auto* time = cmd->add_option("--time", opt->seconds, "time limit of every run, seconds")
+                   ->check(positive_seconds);
+  cmd->add_option("--iterations", opt->iterations, "iteration limit of every run")
+      ->check(at_least(1))
+      ->excludes(time);
+  cmd->add_option("--shard", opt->shard,
+                  "i/n: run only the runs whose grid index is i-1 mod n (1 <= i <= n)")
+      ->check(shard_check);
+  cmd->add_option("--csv", opt->csv, "write the runs here (one row per run)");
+  cmd->add_option("--trace", opt->trace,
+                  "write the anytime trace here (a row per improvement of each run's value)");
+  cmd->add_option("--base-seed", opt->base_seed,
+                  "trial t's prior and planner seeds derive from (base seed, t)")
+      ->check(at_least(0))
+      ->capture_default_str();
+  cmd->add_flag("--no-bound", opt->no_bound,
+                "leave upper_bound empty (skip the oracle upper bound of DESIGN §5)");
+  cmd->add_flag("--quiet,-q", opt->quiet, "no progress lines on stderr");
+
+  auto merge = std::make_shared<MergeOptions>();
+  auto* merge_cmd = cmd->add_subcommand(
+      "merge",
+      "Join shard CSVs (runs or traces): OUT.csv IN1.csv IN2.csv ...; one header, rows in grid "
+      "order (trial, env, algorithm), a run found in two inputs is an error");
+  merge_cmd->add_option("files", merge->files, "OUT.csv, then the inputs")->required();
+
+  auto plot = std::make_shared<PlotOptions>();
+  auto* plot_cmd = cmd->add_subcommand(
+      "plot",
+      "Draw DIR/values.svg (box plot of the value per algorithm, a panel per env), "
+      "DIR/ratio.svg (value / upper_bound) and, from --trace, DIR/anytime.svg");
+  plot_cmd->add_option("--csv", plot->csv, "the runs CSV")->required();
+  plot_cmd->add_option("--trace", plot->trace, "the trace CSV (for anytime.svg)");
+  plot_cmd->add_option("--out", plot->out, "the output directory")->required();
+
+  return [opt, merge, plot, merge_cmd, plot_cmd] {
+    if (merge_cmd->parsed()) return run_merge(*merge);
+    if (plot_cmd->parsed()) return run_plot(*plot);
+    return run_grid(*opt);
+  };
+});
