@@ -8,6 +8,7 @@
 #include <sabpi/automaton/atom_binding.hpp>
 #include <sabpi/automaton/explicit_dfa.hpp>
 #include <sabpi/bandit/ucb_st.hpp>
+#include <sabpi/baselines/mcts_pw.hpp>
 #include <sabpi/baselines/tree_baselines.hpp>
 #include <sabpi/belief/environment.hpp>
 #include <sabpi/belief/po_hmm.hpp>

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "sabpi/baselines/mcts_pw.hpp"
 #include "sabpi/baselines/tree_baselines.hpp"
 #include "sabpi/benchmarks/door_key.hpp"
 #include "sabpi/benchmarks/fork.hpp"
@@ -56,5 +57,25 @@ TEST_SUITE("baselines") {
       CHECK(sabrs.tree_score().value == 0.0);
       check_sound(sabrs, 30 + seed);
     }
+  }
+}
+
+TEST_SUITE("baselines") {
+  TEST_CASE("MCTS-PW: its greedy policy is scored exactly, never by its estimates") {
+    using P = decltype(sabpi::fork());
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      CAPTURE(seed);
+      sabpi::MctsPw<P::DynamicsType, P::ModelType> mcts(sabpi::fork(), {.seed = seed});
+      mcts.solve({.iterations = 3});
+      CHECK(mcts.statistics().expansions > 0);
+      check_sound(mcts, 40 + seed);
+    }
+  }
+
+  TEST_CASE("MCTS-PW: bad knobs are rejected with the field named") {
+    using P = decltype(sabpi::fork());
+    CHECK_THROWS_WITH_AS(
+        (sabpi::MctsPw<P::DynamicsType, P::ModelType>(sabpi::fork(), {}, {.alpha_a = 2.0})),
+        doctest::Contains("mcts.alpha_a"), sabpi::ValidationError);
   }
 }

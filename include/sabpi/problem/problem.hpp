@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <Eigen/Core>
+
 #include "sabpi/concepts/concepts.hpp"
 #include "sabpi/core/validation.hpp"
 
