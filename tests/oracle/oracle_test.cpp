@@ -89,7 +89,7 @@ sabpi::Problem<GapDynamics, sabpi::DoorKeyModel<ExplicitDfa>> door_key_behind_wa
           base.sample_lower,      base.sample_upper};
 }
 
-// Fire Detection's bound, computed once (its 600000-state MDP takes about a second).
+// Fire Detection's bound, computed once (it is the slowest case).
 const sabpi::OracleResult& fire_oracle() {
   static const sabpi::OracleResult r = sabpi::oracle_upper_bound(sabpi::fire_detection(), spatial);
   return r;
@@ -212,8 +212,14 @@ TEST_SUITE("oracle") {
 
   TEST_CASE("rock-sample paper priors") {
     // Three rocks, docs/benchmarks.md: 10501/12500 = 0.84008 (prior a), 113/125 = 0.904 (b).
-    CHECK(sabpi::oracle_upper_bound(sabpi::rock_sample(), planar).value ==
-          doctest::Approx(10501.0 / 12500.0).epsilon(1e-12));
+    const auto merged = sabpi::oracle_upper_bound(sabpi::rock_sample(), planar);
+    CHECK(merged.value == doctest::Approx(10501.0 / 12500.0).epsilon(1e-12));
+    // Beliefs equal up to rounding merged (the default) or not: the same value, fewer states.
+    sabpi::OracleParams exact = planar;
+    exact.merge_rounding = false;
+    const auto separate = sabpi::oracle_upper_bound(sabpi::rock_sample(), exact);
+    CHECK(separate.value == doctest::Approx(merged.value).epsilon(1e-14));
+    CHECK(separate.states > merged.states);
     CHECK(sabpi::oracle_upper_bound(
               sabpi::rock_sample({.good_prior = sabpi::rock_sample_paper_prior_b}), planar)
               .value == doctest::Approx(113.0 / 125.0).epsilon(1e-12));

@@ -13,7 +13,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <numeric>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -29,7 +32,10 @@ namespace sabpi {
 /// Settings of `oracle_upper_bound`.
 struct OracleParams {
   /// The workspace coordinates: the first `dims` state coordinates (2 or 3), boxed by the
-  /// problem's `sample_lower` / `sample_upper` on them.
+  /// problem's `sample_lower` / `sample_upper` on them. They must include every coordinate
+  /// that obstacles and regions read, except those the embedding holds at a value every valid
+  /// state shares (e.g. Rock-Sample's fuel >= 0): a 2-D slice of a 3-D problem (Fire Detection
+  /// with dims = 2) is not a bound.
   int dims = 2;
   /// Voxels per axis of the workspace box (the grid step is (upper - lower) / resolution);
   /// 0 picks 200 in 2-D and 64 in 3-D (grid steps 0.05 m and 0.16 / 0.125 / 0.0625 m on the
@@ -42,6 +48,10 @@ struct OracleParams {
   double tolerance = 1e-12;
   /// ... or after this many sweeps (then `converged` is false).
   std::size_t max_iterations = 100000;
+  /// Treat beliefs equal up to rounding (probabilities rounded to 2^-48) as one MDP state:
+  /// the same looks in another order give posteriors that differ in the last bits. Off, every
+  /// interned belief is its own state (exact, and many more states on Fire Detection).
+  bool merge_rounding = true;
   /// Cap on the (cell, belief) states enumerated; beyond it the function throws.
   std::size_t max_states = 20'000'000;
 
@@ -59,7 +69,7 @@ struct OracleResult {
   std::size_t cells = 0;       ///< cells of the workspace (nodes of the adjacency graph)
   std::size_t edges = 0;       ///< undirected cell adjacencies
   std::size_t states = 0;      ///< reachable (cell, belief) states of the MDP
-  std::size_t beliefs = 0;     ///< distinct beliefs interned while enumerating them
+  std::size_t beliefs = 0;     ///< distinct beliefs of those states (up to rounding)
   std::size_t iterations = 0;  ///< value-iteration sweeps
   bool converged = false;      ///< the last sweep changed no value by more than the tolerance
   std::size_t free_voxels = 0;
@@ -377,6 +387,28 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
     return range;
   };
 
+  // Beliefs that differ only by rounding (the same looks in another order give posteriors
+  // that differ in the last bits) are one MDP state: each belief is mapped to the first one
+  // with the same memory, automaton states and probabilities rounded to 2^-48. This merges
+  // beliefs at most |E| 2^-48 apart (L1), which moves a value by at most that per merge.
+  std::map<std::vector<std::uint64_t>, BeliefId> canonical_of_key;
+  std::vector<BeliefId> canonical_of;
+  std::vector<std::uint64_t> key;
+  auto canonical = [&](BeliefId b) {
+    if (!params.merge_rounding) return b;
+    while (canonical_of.size() <= b) {
+      const auto id = static_cast<BeliefId>(canonical_of.size());
+      const BeliefView view = model.belief(id);
+      key.assign(1, view.memory);
+      for (const BeliefEntry& entry : view.entries) {
+        key.push_back(std::uint64_t{entry.env} << 32 | entry.q);
+        key.push_back(static_cast<std::uint64_t>(std::llround(std::ldexp(entry.p, 48))));
+      }
+      canonical_of.push_back(canonical_of_key.try_emplace(key, id).first->second);
+    }
+    return canonical_of[b];
+  };
+
   // Breadth-first enumeration of the reachable (cell, belief) states and their actions (CSR).
   std::vector<std::pair<std::size_t, BeliefId>> states;
   std::unordered_map<std::uint64_t, std::size_t> index;
@@ -392,7 +424,7 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
   };
   std::vector<std::size_t> action_begin{0}, outcome_begin{0};
   std::vector<std::pair<double, std::size_t>> outcomes;
-  state_of(graph.start, model.initial_belief(problem.start));
+  state_of(graph.start, canonical(model.initial_belief(problem.start)));
   for (std::size_t s = 0; s < states.size(); ++s) {
     const std::size_t cell = states[s].first;
     const BeliefId b = states[s].second;
@@ -401,10 +433,10 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
       auto act = [&](std::size_t target) {
         const bool step = graph.cells[target].occupancy != graph.cells[cell].occupancy;
         const auto [begin, end] = transition(b, step, target);
-        if (target == cell && end - begin == 1 && pool[begin].b == b) return;  // a no-op
+        if (target == cell && end - begin == 1 && canonical(pool[begin].b) == b) return;  // no-op
         for (std::size_t i = begin; i < end; ++i) {
           const Outcome o = pool[i];
-          outcomes.emplace_back(o.p, state_of(target, o.b));
+          outcomes.emplace_back(o.p, state_of(target, canonical(o.b)));
         }
         outcome_begin.push_back(outcomes.size());
       };
@@ -441,7 +473,7 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
   result.cells = graph.cells.size();
   result.edges = graph.edges();
   result.states = states.size();
-  result.beliefs = model.num_beliefs();
+  result.beliefs = params.merge_rounding ? canonical_of_key.size() : model.num_beliefs();
   result.free_voxels = graph.free_voxels;
   result.resolution = params.voxels_per_axis();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
