@@ -398,9 +398,9 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
     if (!params.merge_rounding) return b;
     while (canonical_of.size() <= b) {
       const auto id = static_cast<BeliefId>(canonical_of.size());
-      const BeliefView view = model.belief(id);
+      const auto view = model.belief(id);
       key.assign(1, view.memory);
-      for (const BeliefEntry& entry : view.entries) {
+      for (const auto& entry : view.entries) {
         key.push_back(std::uint64_t{entry.env} << 32 | entry.q);
         key.push_back(static_cast<std::uint64_t>(std::llround(std::ldexp(entry.p, 48))));
       }
