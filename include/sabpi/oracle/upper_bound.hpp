@@ -393,18 +393,18 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
   // beliefs at most |E| 2^-48 apart (L1), which moves a value by at most that per merge.
   std::map<std::vector<std::uint64_t>, BeliefId> canonical_of_key;
   std::vector<BeliefId> canonical_of;
-  std::vector<std::uint64_t> key;
+  std::vector<std::uint64_t> rounded;
   auto canonical = [&](BeliefId b) {
     if (!params.merge_rounding) return b;
     while (canonical_of.size() <= b) {
       const auto id = static_cast<BeliefId>(canonical_of.size());
       const auto view = model.belief(id);
-      key.assign(1, view.memory);
+      rounded.assign(1, view.memory);
       for (const auto& entry : view.entries) {
-        key.push_back(std::uint64_t{entry.env} << 32 | entry.q);
-        key.push_back(static_cast<std::uint64_t>(std::llround(std::ldexp(entry.p, 48))));
+        rounded.push_back(std::uint64_t{entry.env} << 32 | entry.q);
+        rounded.push_back(static_cast<std::uint64_t>(std::llround(std::ldexp(entry.p, 48))));
       }
-      canonical_of.push_back(canonical_of_key.try_emplace(key, id).first->second);
+      canonical_of.push_back(canonical_of_key.try_emplace(rounded, id).first->second);
     }
     return canonical_of[b];
   };
