@@ -297,7 +297,6 @@ RunResult solve_with(sabpi::Problem<D, M> problem, const sabpi::SolverParams& pa
   r.iterations = result.statistics.iterations;
   r.nodes = result.statistics.nodes;
   r.seconds = result.seconds;
-  if (r.value > best) r.trace.emplace_back(result.seconds, r.value);
   r.trace.emplace_back(result.seconds, r.value);  // the end of the run
   return r;
 }

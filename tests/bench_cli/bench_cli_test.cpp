@@ -1,0 +1,398 @@
+// The `sabpi bench` command on the real binary (docs/experiments.md): the CSV of a tiny grid,
+// the shared prior of a trial, shards merged back into the unsharded grid, usage errors, the
+// reproduction of a row by `sabpi plan`, and the SVG figures of `bench plot`.
+//
+// The binary is found as tests/cli/cli_test.cpp finds it: <dirname of this executable>/../bin/
+// sabpi, or $SABPI_EXECUTABLE. This executable does not depend on the `sabpi` target: build
+// both (a full build does). A tree configured with SABPI_BUILD_TOOLS=OFF has no binary: the
+// tests then pass with a message saying so.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* given_executable() {
+  const char* given = std::getenv("SABPI_EXECUTABLE");
+  return given != nullptr && *given != '\0' ? given : nullptr;
+}
+
+// <build>/tests/test_bench_cli -> <build>
+fs::path build_dir() {
+  return fs::read_symlink("/proc/self/exe").parent_path().parent_path();
+}
+
+fs::path sabpi_executable() {
+  if (const char* given = given_executable()) return given;
+  return build_dir() / "bin" / "sabpi";
+}
+
+bool tree_builds_tool() {
+  std::ifstream cache(build_dir() / "CMakeCache.txt");
+  const std::string prefix = "SABPI_BUILD_TOOLS:BOOL=";
+  for (std::string line; std::getline(cache, line);) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    const std::string v = line.substr(prefix.size());
+    return !(v == "OFF" || v == "FALSE" || v == "NO" || v == "0" || v.empty());
+  }
+  return true;
+}
+
+bool have_cli() {
+  if (given_executable() != nullptr || tree_builds_tool()) return true;
+  MESSAGE("not run: this build tree is configured with SABPI_BUILD_TOOLS=OFF (no ",
+          sabpi_executable().string(), "); set SABPI_EXECUTABLE to test a binary");
+  return false;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+std::string q(const fs::path& p) {
+  return shell_quote(p.string());
+}
+
+struct Run {
+  int status = -1;
+  std::string out;
+};
+
+// Runs `sabpi <args>` through the shell; stdout reaches the pipe unless `args` redirects it.
+Run run(const std::string& args) {
+  const fs::path exe = sabpi_executable();
+  REQUIRE_MESSAGE(fs::exists(exe), "no sabpi binary at ", exe.string(),
+                  ": build the `sabpi` target (or set SABPI_EXECUTABLE)");
+  const std::string command = shell_quote(exe.string()) + " " + args;
+  Run r;
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE_MESSAGE(pipe != nullptr, "popen failed: ", command);
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;)
+    r.out.append(buf.data(), n);
+  const int wait_status = ::pclose(pipe);
+  REQUIRE_MESSAGE(WIFEXITED(wait_status), "the command did not exit normally: ", command);
+  r.status = WEXITSTATUS(wait_status);
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  return fs::path(SABPI_TEST_BINARY_DIR) / name;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream s(line);
+  for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+// A CSV as a header and rows of named fields.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+};
+
+Csv read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  REQUIRE_MESSAGE(in, "cannot read ", p.string());
+  Csv csv;
+  std::string line;
+  REQUIRE(std::getline(in, line));
+  csv.header = split(line);
+  while (std::getline(in, line)) {
+    const auto fields = split(line);
+    REQUIRE_MESSAGE(fields.size() == csv.header.size(), "row: ", line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < fields.size(); ++i) row[csv.header[i]] = fields[i];
+    csv.rows.push_back(std::move(row));
+  }
+  return csv;
+}
+
+// The file without the column `drop` (by name), as lines.
+std::vector<std::string> without_column(const fs::path& p, const std::string& drop) {
+  const Csv csv = read_csv(p);
+  std::vector<std::string> lines;
+  for (const auto& row : csv.rows) {
+    std::string line;
+    for (const auto& c : csv.header)
+      if (c != drop) line += row.at(c) + ",";
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+const std::vector<std::string> columns = {"env",        "algorithm",  "trial",  "seed",
+                                          "prior_seed", "time_limit", "value",  "upper_bound",
+                                          "iterations", "nodes",      "seconds"};
+
+const std::string tiny_grid =
+    "bench --envs door-key,fork --algorithms sabpi,rrt --trials 2 "
+    "--iterations 3 -q";
+
+// A small XML well-formedness check: one root element, every tag closed in order, quoted
+// attribute values, only the five predefined entities.
+std::string xml_error(const std::string& text) {
+  std::vector<std::string> open;
+  bool root_seen = false;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (text[i] == '&') {
+      const std::size_t semi = text.find(';', i);
+      if (semi == std::string::npos) return "unterminated entity";
+      const std::string e = text.substr(i, semi - i + 1);
+      if (e != "&amp;" && e != "&lt;" && e != "&gt;" && e != "&quot;" && e != "&apos;")
+        return "unknown entity " + e;
+      i = semi + 1;
+      continue;
+    }
+    if (text[i] != '<') {
+      if (open.empty() && !std::isspace(static_cast<unsigned char>(text[i])))
+        return "text outside the root";
+      ++i;
+      continue;
+    }
+    if (text.compare(i, 2, "<?") == 0) {
+      const std::size_t end = text.find("?>", i);
+      if (end == std::string::npos) return "unterminated declaration";
+      i = end + 2;
+      continue;
+    }
+    const std::size_t end = text.find('>', i);
+    if (end == std::string::npos) return "unterminated tag";
+    std::string tag = text.substr(i + 1, end - i - 1);
+    i = end + 1;
+    if (!tag.empty() && tag[0] == '/') {
+      if (open.empty() || open.back() != tag.substr(1)) return "mismatched </" + tag.substr(1);
+      open.pop_back();
+      continue;
+    }
+    const bool self_closing = !tag.empty() && tag.back() == '/';
+    if (self_closing) tag.pop_back();
+    const std::string name = tag.substr(0, tag.find_first_of(" \n\t"));
+    if (name.empty()) return "empty tag name";
+    if (std::count(tag.begin(), tag.end(), '"') % 2 != 0) return "unbalanced quotes in <" + name;
+    if (open.empty()) {
+      if (root_seen) return "a second root element <" + name;
+      root_seen = true;
+    }
+    if (!self_closing) open.push_back(name);
+  }
+  if (!open.empty()) return "unclosed <" + open.back();
+  return root_seen ? "" : "no root element";
+}
+
+}  // namespace
+
+TEST_SUITE("bench_cli") {
+  TEST_CASE("bench: a tiny grid, one row per run, the same prior within a trial") {
+    if (!have_cli()) return;
+    const fs::path csv = scratch("tiny.csv"), err = scratch("tiny_progress.txt");
+    fs::remove(csv);
+    const Run r =
+        run(tiny_grid.substr(0, tiny_grid.size() - 3) + " --csv " + q(csv) + " 2>" + q(err));
+    REQUIRE(r.status == 0);
+    const Csv c = read_csv(csv);
+    CHECK(c.header == columns);
+    REQUIRE(c.rows.size() == 8);
+    // Grid order: for trial, for env, for algorithm.
+    const std::vector<std::string> order = {"door-key", "fork"};
+    for (std::size_t i = 0; i < 8; ++i) {
+      const auto& row = c.rows[i];
+      CAPTURE(i);
+      CHECK(row.at("trial") == std::to_string(i / 4));
+      CHECK(row.at("env") == order[(i / 2) % 2]);
+      CHECK(row.at("algorithm") == (i % 2 == 0 ? "sabpi" : "rrt"));
+      CHECK(row.at("time_limit").empty());
+      CHECK(row.at("iterations") == "3");
+      const double value = std::stod(row.at("value"));
+      CHECK(value >= 0);
+      CHECK(value <= 1);
+      if (!row.at("upper_bound").empty()) CHECK(value <= std::stod(row.at("upper_bound")) + 1e-9);
+      CHECK(std::stoull(row.at("nodes")) > 0);
+      CHECK(std::stod(row.at("seconds")) >= 0);
+    }
+    std::set<std::string> trial_priors;
+    for (std::size_t t = 0; t < 2; ++t) {
+      std::set<std::string> priors, seeds;
+      for (std::size_t i = 4 * t; i < 4 * t + 4; ++i) {
+        priors.insert(c.rows[i].at("prior_seed"));
+        seeds.insert(c.rows[i].at("seed"));
+      }
+      CHECK(priors.size() == 1);  // every algorithm and environment of a trial
+      CHECK(seeds.size() == 1);
+      trial_priors.insert(*priors.begin());
+    }
+    CHECK(trial_priors.size() == 2);  // trials differ
+    // The bound depends on (env, prior) only.
+    CHECK(c.rows[0].at("upper_bound") == c.rows[1].at("upper_bound"));
+    CHECK(c.rows[2].at("upper_bound") == c.rows[3].at("upper_bound"));
+
+    // Progress: plain lines (stderr is a file), one per run.
+    const std::string progress = slurp(err);
+    INFO("stderr: ", progress);
+    CHECK(progress.find('\r') == std::string::npos);
+    CHECK(progress.find("run 1/8 door-key sabpi trial 0  value ") != std::string::npos);
+    CHECK(progress.find("run 8/8 fork rrt trial 1  value ") != std::string::npos);
+
+    // The same command gives the same rows (but for the seconds).
+    const fs::path again = scratch("tiny_again.csv");
+    REQUIRE(run(tiny_grid + " --csv " + q(again) + " 2>/dev/null").status == 0);
+    CHECK(without_column(csv, "seconds") == without_column(again, "seconds"));
+  }
+
+  TEST_CASE("bench: shards 1/2 and 2/2 merged are the unsharded grid") {
+    if (!have_cli()) return;
+    const fs::path all = scratch("all.csv"), all_trace = scratch("all_trace.csv");
+    REQUIRE(run(tiny_grid + " --csv " + q(all) + " --trace " + q(all_trace)).status == 0);
+    std::vector<fs::path> shards, traces;
+    for (int i = 1; i <= 2; ++i) {
+      shards.push_back(scratch("shard" + std::to_string(i) + ".csv"));
+      traces.push_back(scratch("shard" + std::to_string(i) + "_trace.csv"));
+      REQUIRE(run(tiny_grid + " --shard " + std::to_string(i) + "/2 --csv " + q(shards.back()) +
+                  " --trace " + q(traces.back()))
+                  .status == 0);
+      CHECK(read_csv(shards.back()).rows.size() == 4);
+    }
+    const fs::path merged = scratch("merged.csv"), merged_trace = scratch("merged_trace.csv");
+    // Inputs in any order.
+    const Run m = run("bench merge " + q(merged) + " " + q(shards[1]) + " " + q(shards[0]));
+    INFO("merge: ", m.out);
+    REQUIRE(m.status == 0);
+    CHECK(read_csv(merged).header == columns);
+    CHECK(without_column(merged, "seconds") == without_column(all, "seconds"));
+    REQUIRE(
+        run("bench merge " + q(merged_trace) + " " + q(traces[0]) + " " + q(traces[1])).status ==
+        0);
+    CHECK(without_column(merged_trace, "seconds") == without_column(all_trace, "seconds"));
+
+    // A run in two inputs is rejected.
+    const Run dup = run("bench merge " + q(scratch("dup.csv")) + " " + q(shards[0]) + " " +
+                        q(shards[0]) + " 2>&1");
+    CHECK(dup.status == 2);
+    CHECK(dup.out.find("duplicate") != std::string::npos);
+    // So is a mix of a runs CSV and a trace.
+    CHECK(run("bench merge " + q(scratch("mix.csv")) + " " + q(shards[0]) + " " + q(traces[1]) +
+              " 2>/dev/null")
+              .status == 2);
+  }
+
+  TEST_CASE("bench: usage errors are status 2") {
+    if (!have_cli()) return;
+    const std::string csv = " --csv " + q(scratch("bad.csv"));
+    for (const char* args :
+         {"--shard 3/2", "--shard 0/2", "--shard 1/0", "--shard x", "--envs nope",
+          "--algorithms sabpi,nope", "--trials 0", "--iterations 0", "--time -1"}) {
+      CAPTURE(args);
+      const std::string extra = std::string(args).find("--iterations") != std::string::npos ||
+                                        std::string(args).find("--time") != std::string::npos
+                                    ? ""
+                                    : " --iterations 1";
+      const Run r = run("bench --trials 1 " + std::string(args) + extra + csv + " -q 2>&1");
+      INFO("output: ", r.out);
+      CHECK(r.status == 2);
+      CHECK(r.out.find("run 'sabpi bench --help'") != std::string::npos);
+    }
+    CHECK(run("bench --trials 1 --iterations 1 --time 1" + csv + " -q 2>/dev/null").status == 2);
+    CHECK(run("bench --trials 1" + csv + " -q 2>/dev/null").status == 2);      // no limit
+    CHECK(run("bench --iterations 1" + csv + " -q 2>/dev/null").status == 2);  // no --trials
+    CHECK(run("bench --trials 1 --iterations 1 -q 2>/dev/null").status == 2);  // no --csv
+    CHECK(run("bench --help").status == 0);
+    // An unwritable output is a failed request, status 1.
+    CHECK(run("bench --trials 1 --iterations 1 --envs fork --algorithms rrt -q --csv "
+              "/nonexistent-dir/x.csv 2>/dev/null")
+              .status == 1);
+  }
+
+  TEST_CASE("bench: sabpi plan reproduces a row from its seeds") {
+    if (!have_cli()) return;
+    const fs::path csv = scratch("reproduce.csv");
+    REQUIRE(run("bench --envs fork --algorithms rrt --trials 1 --iterations 4 --base-seed 5 -q "
+                "--no-bound --csv " +
+                q(csv))
+                .status == 0);
+    const Csv c = read_csv(csv);
+    REQUIRE(c.rows.size() == 1);
+    const auto& row = c.rows[0];
+    CHECK(row.at("upper_bound").empty());
+    const Run p = run("plan --env fork --algorithm rrt --iterations 4 --report json -q --seed " +
+                      row.at("seed") + " --prior-seed " + row.at("prior_seed"));
+    REQUIRE(p.status == 0);
+    const auto j = nlohmann::json::parse(p.out);
+    CHECK(j["value"].get<double>() == std::stod(row.at("value")));
+    CHECK(std::to_string(j["nodes"].get<std::size_t>()) == row.at("nodes"));
+  }
+
+  TEST_CASE("bench plot: well-formed SVG figures") {
+    if (!have_cli()) return;
+    const fs::path csv = scratch("plot.csv"), trace = scratch("plot_trace.csv"),
+                   out = scratch("plots");
+    fs::remove_all(out);
+    REQUIRE(run(tiny_grid + " --csv " + q(csv) + " --trace " + q(trace)).status == 0);
+    const Run r = run("bench plot --csv " + q(csv) + " --trace " + q(trace) + " --out " + q(out));
+    INFO("stdout: ", r.out);
+    REQUIRE(r.status == 0);
+    for (const char* name : {"values.svg", "ratio.svg", "anytime.svg"}) {
+      CAPTURE(name);
+      const fs::path file = out / name;
+      REQUIRE(fs::exists(file));
+      const std::string svg = slurp(file);
+      CHECK(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
+      CHECK(xml_error(svg).empty());
+      CHECK(svg.find("door-key") != std::string::npos);  // a panel per environment
+      CHECK(svg.find("fork") != std::string::npos);
+      if (std::string(name) != "anytime.svg") CHECK(svg.find("rrt") != std::string::npos);
+    }
+    // With a system XML parser at hand, ask it too.
+    if (std::system("python3 -c 'import xml.dom.minidom' >/dev/null 2>&1") == 0) {
+      for (const char* name : {"values.svg", "ratio.svg", "anytime.svg"}) {
+        CAPTURE(name);
+        CHECK(std::system(("python3 -c 'import sys, xml.dom.minidom; "
+                           "xml.dom.minidom.parse(sys.argv[1])' " +
+                           q(out / name))
+                              .c_str()) == 0);
+      }
+    }
+    // Without the bound and the trace: values.svg only.
+    const fs::path bare_csv = scratch("plot_bare.csv"), bare = scratch("plots_bare");
+    fs::remove_all(bare);
+    REQUIRE(run("bench --envs fork --algorithms rrt --trials 1 --iterations 1 -q --no-bound "
+                "--csv " +
+                q(bare_csv))
+                .status == 0);
+    REQUIRE(run("bench plot --csv " + q(bare_csv) + " --out " + q(bare)).status == 0);
+    CHECK(fs::exists(bare / "values.svg"));
+    CHECK(!fs::exists(bare / "ratio.svg"));
+    CHECK(!fs::exists(bare / "anytime.svg"));
+    CHECK(run("bench plot --csv " + q(trace) + " --out " + q(bare) + " 2>/dev/null").status == 2);
+  }
+}
