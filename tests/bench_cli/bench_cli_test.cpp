@@ -333,6 +333,24 @@ TEST_SUITE("bench_cli") {
               .status == 1);
   }
 
+  TEST_CASE("bench: all algorithms, in canonical order whatever the list's order") {
+    if (!have_cli()) return;
+    const fs::path all = scratch("algorithms_all.csv"), listed = scratch("algorithms_listed.csv");
+    REQUIRE(run("bench --envs fork --algorithms all --trials 1 --iterations 1 -q --no-bound "
+                "--csv " +
+                q(all))
+                .status == 0);
+    const Csv c = read_csv(all);
+    std::vector<std::string> names;
+    for (const auto& row : c.rows) names.push_back(row.at("algorithm"));
+    CHECK(names == std::vector<std::string>{"sabpi", "rrt", "sabrs", "mcts"});
+    REQUIRE(run("bench --envs fork --algorithms mcts,sabrs,rrt,sabpi,rrt --trials 1 "
+                "--iterations 1 -q --no-bound --csv " +
+                q(listed))
+                .status == 0);
+    CHECK(without_column(all, "seconds") == without_column(listed, "seconds"));
+  }
+
   TEST_CASE("bench: sabpi plan reproduces a row from its seeds") {
     if (!have_cli()) return;
     const fs::path csv = scratch("reproduce.csv");

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include <sabpi/automaton/explicit_dfa.hpp>
+#include <sabpi/baselines/mcts_pw.hpp>
 #include <sabpi/baselines/tree_baselines.hpp>
 #include <sabpi/benchmarks/door_key.hpp>
 #include <sabpi/benchmarks/fork.hpp>
@@ -145,7 +146,7 @@ inline constexpr std::array algorithms{
     NamedEntry{"sabpi", "SaBPI, the paper's"},
     NamedEntry{"rrt", "kinodynamic RRT on the belief tree"},
     NamedEntry{"sabrs", "worst-case SaBRS"},
-    // TODO(mcts): NamedEntry{"mcts", "MCTS with progressive widening"} once mcts_pw.hpp exists.
+    NamedEntry{"mcts", "MCTS with progressive widening, its greedy policy scored exactly"},
 };
 
 inline std::vector<std::string> algorithm_names() {
@@ -161,7 +162,7 @@ auto with_solver_type(std::string_view algorithm, F&& f) {
   if (algorithm == "sabpi") return f(std::type_identity<SaBPI<D, M>>{});
   if (algorithm == "rrt") return f(std::type_identity<KinodynamicRrt<D, M>>{});
   if (algorithm == "sabrs") return f(std::type_identity<SaBRS<D, M>>{});
-  // TODO(mcts): if (algorithm == "mcts") return f(std::type_identity<MctsPw<D, M>>{});
+  if (algorithm == "mcts") return f(std::type_identity<MctsPw<D, M>>{});
   throw UsageError("unknown algorithm '" + std::string(algorithm) + "'");
 }
 

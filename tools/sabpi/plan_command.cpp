@@ -274,9 +274,10 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
   cmd->add_option("--env", opt->env, env_help)
       ->required()
       ->check(CLI::IsMember(sabpi::cli::environment_names()));
-  cmd->add_option("--algorithm", opt->algorithm,
-                  "sabpi (the paper's), rrt (kinodynamic RRT on the belief tree), sabrs "
-                  "(worst-case SaBRS)")
+  std::string algorithm_help = "the planner:";
+  for (const sabpi::cli::NamedEntry& a : sabpi::cli::algorithms)
+    algorithm_help += "\n  " + std::string(a.name) + ": " + std::string(a.summary);
+  cmd->add_option("--algorithm", opt->algorithm, algorithm_help)
       ->check(CLI::IsMember(sabpi::cli::algorithm_names()))
       ->capture_default_str();
   auto* prior_seed = cmd->add_option("--prior-seed", opt->prior_seed,
