@@ -43,12 +43,12 @@ int main() {
   model.add_observation_region("beacon", sabpi::ball({0, 1}, {5, 4}, 1.0),
                                sabpi::boolean_sensor(env, 0, 0.9));
 
-  sabpi::Problem<Robot, Model> problem{"labs",
-                                       Robot{},
-                                       std::move(model),
-                                       {5, 1, std::numbers::pi / 2},  // start, facing +y
-                                       {0, 0, -std::numbers::pi},
-                                       {10, 10, std::numbers::pi}};  // sampling box
+  sabpi::Problem<Robot, Model> problem{.name = "labs",
+                                       .dynamics = Robot{},
+                                       .model = std::move(model),
+                                       .start = {5, 1, std::numbers::pi / 2},  // facing +y
+                                       .sample_lower = {0, 0, -std::numbers::pi},
+                                       .sample_upper = {10, 10, std::numbers::pi}};
   sabpi::SaBPI<Robot, Model> solver(std::move(problem), {.seed = 7});
   const auto result = solver.solve({.iterations = 30, .target_value = 0.9});
   const auto policy = solver.policy();
