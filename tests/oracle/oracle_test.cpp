@@ -234,6 +234,16 @@ TEST_SUITE("oracle") {
     CHECK(r.converged);
     CHECK(r.value == doctest::Approx(0.9892334448).epsilon(1e-9));
     CHECK(r.value > 1 - 0.65 * 0.16 * 0.11 + 1e-4);
+    // With the default parameters the workspace dimension comes from the quadcopter (3) and
+    // the resolution is 64 per axis. A 2-D slice at the start's height would miss every dome:
+    // 0.98856, below the bound (and not a bound).
+    const auto by_default = sabpi::oracle_upper_bound(sabpi::fire_detection());
+    CHECK(by_default.dims == 3);
+    CHECK(by_default.resolution == 64);
+    CHECK(by_default.value == doctest::Approx(0.9892334448).epsilon(1e-9));
+    CHECK(sabpi::oracle_upper_bound(sabpi::fire_detection(), {.dims = 2, .resolution = 40}).value ==
+          doctest::Approx(1 - 0.65 * 0.16 * 0.11).epsilon(1e-12));
+    CHECK(sabpi::oracle_upper_bound(sabpi::fork(), {.resolution = 40}).dims == 2);
   }
 
   TEST_CASE("a custom embedding") {

@@ -17,6 +17,7 @@
 #include <map>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -35,14 +36,16 @@ struct OracleParams {
   /// problem's `sample_lower` / `sample_upper` on them. They must include every coordinate
   /// that obstacles and regions read, except those the embedding holds at a value every valid
   /// state shares (e.g. Rock-Sample's fuel >= 0): a 2-D slice of a 3-D problem (Fire Detection
-  /// with dims = 2) is not a bound.
-  int dims = 2;
+  /// with dims = 2) is not a bound. 0 (the default) takes the dynamics' `workspace_dim` (the
+  /// library's models declare it: 2 for the cars and planar integrators, 3 for the
+  /// quadcopter), or 2 for dynamics that declare none.
+  int dims = 0;
   /// Voxels per axis of the workspace box (the grid step is (upper - lower) / resolution);
   /// 0 picks 200 in 2-D and 64 in 3-D (grid steps 0.05 m and 0.16 / 0.125 / 0.0625 m on the
   /// benchmarks' workspaces).
   int resolution = 0;
 
-  /// The resolution actually used.
+  /// The resolution used for a workspace of `dims` (resolved) dimensions.
   int voxels_per_axis() const { return resolution > 0 ? resolution : dims == 3 ? 64 : 200; }
   /// Value iteration stops when no value changes by more than this in a sweep ...
   double tolerance = 1e-12;
@@ -56,7 +59,8 @@ struct OracleParams {
   std::size_t max_states = 20'000'000;
 
   void validate() const {
-    detail::require(dims == 2 || dims == 3, "oracle.dims", dims, "must be 2 or 3");
+    detail::require(dims == 0 || dims == 2 || dims == 3, "oracle.dims", dims,
+                    "must be 2 or 3 (0: the dynamics' workspace_dim)");
     detail::require(resolution >= 0 && resolution <= 4096, "oracle.resolution", resolution,
                     "must lie in [0, 4096] (0: the default for dims)");
     detail::require(tolerance >= 0, "oracle.tolerance", tolerance, "must be >= 0");
@@ -73,6 +77,7 @@ struct OracleResult {
   std::size_t iterations = 0;  ///< value-iteration sweeps
   bool converged = false;      ///< the last sweep changed no value by more than the tolerance
   std::size_t free_voxels = 0;
+  int dims = 0;        ///< workspace dimension used
   int resolution = 0;  ///< voxels per axis used
   double seconds = 0;  ///< wall time of the whole computation
 };
@@ -145,6 +150,27 @@ struct OracleSignatureHash {
   }
 };
 
+/// The workspace dimension a dynamics type declares: `workspace_dim` of its model (through
+/// `model()`, as `Integrated` and `WithObstacles` expose it) or of itself; 2 otherwise.
+template <class D>
+int oracle_workspace_dim(const D& dynamics) {
+  if constexpr (requires { std::remove_cvref_t<decltype(dynamics.model())>::workspace_dim; })
+    return std::remove_cvref_t<decltype(dynamics.model())>::workspace_dim;
+  else if constexpr (requires { D::workspace_dim; })
+    return D::workspace_dim;
+  else
+    return 2;
+}
+
+/// `params` with `dims` = 0 replaced by the problem's workspace dimension.
+template <class Problem>
+OracleParams oracle_resolve(const Problem& problem, OracleParams params) {
+  params.validate();
+  if (params.dims == 0) params.dims = oracle_workspace_dim(problem.dynamics);
+  params.validate();
+  return params;
+}
+
 }  // namespace detail
 
 /// \brief The region-cell adjacency graph of the free workspace (DESIGN §5), the graph that
@@ -161,8 +187,9 @@ struct OracleSignatureHash {
 /// choice errs towards more freedom and more connections, which can only raise the bound; what
 /// the sampling can miss (features thinner than the grid step) is stated in docs/oracle.md.
 template <class Problem, class Embed>
-OracleCellGraph oracle_cell_graph(const Problem& problem, Embed embed, const OracleParams& params) {
-  params.validate();
+OracleCellGraph oracle_cell_graph(const Problem& problem, Embed embed,
+                                  const OracleParams& requested) {
+  const OracleParams params = detail::oracle_resolve(problem, requested);
   const int d = params.dims;
   detail::require(problem.start.size() >= d, "oracle.dims", d,
                   "exceeds the state dimension " + std::to_string(problem.start.size()));
@@ -343,8 +370,10 @@ OracleCellGraph oracle_cell_graph(const Problem& problem, const OracleParams& pa
 /// max over c' of E[V(c', b')]), from V = accepted by Gauss-Seidel value iteration to a fixed
 /// point; the reachable states are enumerated first, breadth first.
 template <class Problem, class Embed>
-OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const OracleParams& params) {
+OracleResult oracle_upper_bound(const Problem& problem, Embed embed,
+                                const OracleParams& requested) {
   const auto t0 = std::chrono::steady_clock::now();
+  const OracleParams params = detail::oracle_resolve(problem, requested);
   const OracleCellGraph graph = oracle_cell_graph(problem, embed, params);
   auto model = problem.model;  // PoHmm interns beliefs: plan on a copy
   model.clear_beliefs();
@@ -475,6 +504,7 @@ OracleResult oracle_upper_bound(const Problem& problem, Embed embed, const Oracl
   result.states = states.size();
   result.beliefs = params.merge_rounding ? canonical_of_key.size() : model.num_beliefs();
   result.free_voxels = graph.free_voxels;
+  result.dims = params.dims;
   result.resolution = params.voxels_per_axis();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
