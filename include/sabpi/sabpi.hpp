@@ -29,6 +29,7 @@
 #include <sabpi/io/json_writer.hpp>
 #include <sabpi/io/policy_json.hpp>
 #include <sabpi/ltlf/ltlf.hpp>
+#include <sabpi/oracle/upper_bound.hpp>
 #include <sabpi/policy/policy.hpp>
 #include <sabpi/problem/problem.hpp>
 #include <sabpi/random/rng.hpp>

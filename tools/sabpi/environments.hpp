@@ -34,6 +34,7 @@
 #include <sabpi/baselines/mcts_pw.hpp>
 #include <sabpi/baselines/tree_baselines.hpp>
 #include <sabpi/benchmarks/door_key.hpp>
+#include <sabpi/benchmarks/fire_detection.hpp>
 #include <sabpi/benchmarks/fork.hpp>
 #include <sabpi/benchmarks/priors.hpp>
 #include <sabpi/benchmarks/rock_sample.hpp>
@@ -104,8 +105,21 @@ struct RockSampleEnv {
   }
 };
 
+struct FireDetectionEnv {
+  static constexpr std::string_view name = "fire-detection";
+  static constexpr std::string_view summary =
+      "12-state quadcopter, 3 fire sites, G !obs & ((!a & !b) U ((a & fire) | (b & !fire)))";
+  static auto problem(const EnvOptions& o) {
+    FireDetectionParams params;
+    params.site_prior =
+        boolean_prior(o, params.site_prior.size(),
+                      {fire_detection_paper_prior.begin(), fire_detection_paper_prior.end()});
+    return fire_detection(params);
+  }
+};
+
 /// Every environment, in the order of --help and of the bench grid.
-using Environments = std::tuple<DoorKeyEnv, ForkEnv, RockSampleEnv>;
+using Environments = std::tuple<DoorKeyEnv, ForkEnv, RockSampleEnv, FireDetectionEnv>;
 
 /// A name and its one-line description.
 struct NamedEntry {
