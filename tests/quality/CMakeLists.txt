@@ -71,3 +71,9 @@ add_test(NAME quality.sanitizers
 # It runs its own `-j2` build and ctest, so it takes both of CI's cores.
 set_tests_properties(quality.sanitizers PROPERTIES LABELS "quality;sanitizers" PROCESSORS 2
                                                    TIMEOUT 1500)
+
+# The README's ten-line sample is the example the suite builds and runs, line for line.
+add_test(NAME quality.readme_sample
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P
+                 "${PROJECT_SOURCE_DIR}/cmake/CheckReadmeSample.cmake")
+set_tests_properties(quality.readme_sample PROPERTIES LABELS quality)
