@@ -203,10 +203,11 @@ TEST_SUITE("benchmarks") {
       return v;
     };
     SUBCASE("from the documented start, balanced prior") {
-      // An exit alone is worth max(P(no fire), P(fire)) = 0.504 (B) or 0.496 (A); the seeds
-      // reach one after 3, 23 and 23 iterations, so at least one must within 30.
+      // An exit alone is worth max(P(no fire), P(fire)) = 0.504 (B) or 0.496 (A); seeds 1-3
+      // reach one after 3, 23 and 23 iterations, so at least one of 5 must within 30.
+      // Five seeds: the soundness check of the benchmarks issue.
       double best = 0;
-      for (std::uint64_t seed = 1; seed <= 3; ++seed)
+      for (std::uint64_t seed = 1; seed <= 5; ++seed)
         best =
             std::max(best, check(sabpi::fire_detection({.site_prior = balanced_prior}), seed, 30));
       CHECK(best >= 0.496 - 1e-9);

@@ -24,6 +24,7 @@
 #include <sabpi/core/validation.hpp>
 #include <sabpi/evaluation/monte_carlo.hpp>
 #include <sabpi/io/policy_json.hpp>
+#include <sabpi/oracle/upper_bound.hpp>
 #include <sabpi/random/rng.hpp>
 #include <sabpi/solver/sabpi.hpp>
 
@@ -111,6 +112,8 @@ std::string number(double x, int precision = 6) {
 /// Solves `problem` with `Solver` as the options say, prints the report, writes the policy.
 template <class Solver, class D, class M>
 int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
+  // The oracle upper bound of DESIGN §5, computed before (and not counted in) the solve.
+  const double upper_bound = sabpi::oracle_upper_bound(problem).value;
   std::optional<Solver> solver;
   try {
     solver.emplace(std::move(problem), opt.params);
@@ -177,6 +180,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     if (opt.prior_seed) j["prior_seed"] = *opt.prior_seed;
     j["seed"] = opt.seed;
     j["value"] = result.value;
+    j["upper_bound"] = upper_bound;
     j["iterations"] = stats.iterations;
     j["nodes"] = stats.nodes;
     j["seconds"] = result.seconds;
@@ -213,6 +217,8 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
               << ")\n"
               << "value        " << number(result.value, 9)
               << " (exact success probability of the policy under the model)\n"
+              << "upper bound  " << number(upper_bound, 9)
+              << " (oracle: a point robot through the same regions, docs/oracle.md)\n"
               << "iterations   " << stats.iterations << '\n'
               << "nodes        " << stats.nodes << " (policy: " << policy.size() << " nodes, "
               << policy.num_branch_points() << " branch points)\n"
