@@ -83,35 +83,12 @@ class MctsPw {
     const auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    const auto deadline =
-        std::isfinite(limits.seconds)
-            ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                          std::chrono::duration<double>(std::max(0.0, limits.seconds)))
-            : std::chrono::steady_clock::time_point::max();
+    const auto deadline = deadline_of(limits, start);
     StopReason reason = StopReason::iterations;
     for (std::uint64_t done = 0;; ++done) {
-      if (value_ >= limits.target_value - 1e-9) {
-        reason = StopReason::target;
-        break;
-      }
-      if (done >= limits.iterations) {
-        reason = StopReason::iterations;
-        break;
-      }
-      if (limits.stop.stop_requested()) {
-        reason = StopReason::stop_request;
-        break;
-      }
-      if (std::chrono::steady_clock::now() >= deadline) {
-        reason = StopReason::time;
-        break;
-      }
-      if (tree_.num_nodes() >= limits.max_nodes) {
-        reason = StopReason::nodes;
-        break;
-      }
-      if (memory_bytes() >= limits.max_bytes) {
-        reason = StopReason::memory;
+      if (const auto r =
+              limit_reached(limits, done, value_, tree_.num_nodes(), memory_bytes(), deadline)) {
+        reason = *r;
         break;
       }
       for (std::size_t j = 0; j < mcts_.simulations; ++j) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stop_token>
 #include <string>
 #include <unordered_map>
@@ -78,6 +79,28 @@ inline const char* to_string(StopReason r) {
       return "exhausted";
   }
   return "?";
+}
+
+/// The clock time at which `limits.seconds` after `start` runs out (never, when infinite).
+inline std::chrono::steady_clock::time_point deadline_of(
+    const Limits& limits, std::chrono::steady_clock::time_point start) {
+  if (!std::isfinite(limits.seconds)) return std::chrono::steady_clock::time_point::max();
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(std::max(0.0, limits.seconds)));
+}
+
+/// The first limit reached before the next iteration of an anytime solve, if any, checked
+/// in the order target, iterations, stop request, time, nodes, memory.
+inline std::optional<StopReason> limit_reached(const Limits& limits, std::uint64_t done,
+                                               double value, std::size_t nodes, std::size_t bytes,
+                                               std::chrono::steady_clock::time_point deadline) {
+  if (value >= limits.target_value - 1e-9) return StopReason::target;
+  if (done >= limits.iterations) return StopReason::iterations;
+  if (limits.stop.stop_requested()) return StopReason::stop_request;
+  if (std::chrono::steady_clock::now() >= deadline) return StopReason::time;
+  if (nodes >= limits.max_nodes) return StopReason::nodes;
+  if (bytes >= limits.max_bytes) return StopReason::memory;
+  return std::nullopt;
 }
 
 /// Reported once per iteration to the progress callback.
@@ -220,35 +243,13 @@ class BeliefTreePlanner {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     node_cap_ = limits.max_nodes;
-    deadline_ = std::isfinite(limits.seconds)
-                    ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(std::max(0.0, limits.seconds)))
-                    : std::chrono::steady_clock::time_point::max();
+    deadline_ = deadline_of(limits, start);
     StopReason reason = StopReason::iterations;
     std::uint64_t done = 0;
     for (;;) {
-      if (value() >= limits.target_value - 1e-9) {
-        reason = StopReason::target;
-        break;
-      }
-      if (done >= limits.iterations) {
-        reason = StopReason::iterations;
-        break;
-      }
-      if (limits.stop.stop_requested()) {
-        reason = StopReason::stop_request;
-        break;
-      }
-      if (std::chrono::steady_clock::now() >= deadline_) {
-        reason = StopReason::time;
-        break;
-      }
-      if (tree_.num_nodes() >= limits.max_nodes) {
-        reason = StopReason::nodes;
-        break;
-      }
-      if (memory_bytes() >= limits.max_bytes) {
-        reason = StopReason::memory;
+      if (const auto r =
+              limit_reached(limits, done, value(), tree_.num_nodes(), memory_bytes(), deadline_)) {
+        reason = *r;
         break;
       }
       const bool more = iterate_until(deadline_);
