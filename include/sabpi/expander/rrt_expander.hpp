@@ -41,7 +41,10 @@ struct DynamicsMetric {
 /// spread over the workspace and never grow; and grown only from the one chain the subtree
 /// selects, a mode would restart its tree every iteration (docs/semantics.md). Any node of
 /// a mode is a valid start for the rest of the task from that discrete state, whatever path
-/// led to it, so its value reaches the root through its own ancestors.
+/// led to it, so its value reaches the root through its own ancestors. A policy needs
+/// every branch solved along one path, though, so a mode also keeps, for the current
+/// iteration only, the nodes it has in the selected subtree and their new descendants
+/// (`add_local`); half of the selections in a mode search those.
 template <Dynamics D>
 class RrtExpander {
  public:
