@@ -9,6 +9,9 @@ packages=(
   doctest-dev mona                    # tests, MONA as the LTLf oracle
   libbenchmark-dev                    # benchmarks
   libcli11-dev nlohmann-json3-dev     # the sabpi command-line tool
+  librsvg2-bin                        # tests: renders the tool's SVG pictures to PNG
+  valgrind                            # tests: the CLI under memcheck
+  doxygen                             # the API reference (docs target)
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libompl-dev libnanoflann-dev)
