@@ -17,3 +17,17 @@ foreach(_source IN LISTS _sources)
   target_link_libraries(${_name} PRIVATE sabpi::sabpi sabpi_warnings nlohmann_json::nlohmann_json)
   set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${SABPI_BIN_DIR}")
 endforeach()
+
+# bench_vs_ompl compares with OMPL's control::RRT when OMPL is installed (optional: Debian
+# libompl-dev, scripts/install-deps.sh --bench); without it, it measures sabpi alone.
+find_package(ompl QUIET)
+if(ompl_FOUND OR OMPL_FOUND)
+  target_include_directories(bench_vs_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  # libompl itself only: OMPL_LIBRARIES also lists Boost libraries whose -dev links Debian does
+  # not install with libompl-dev, and libompl.so already records its own runtime dependencies.
+  list(GET OMPL_LIBRARIES 0 _ompl_library)
+  target_link_libraries(bench_vs_ompl PRIVATE "${_ompl_library}")
+  message(STATUS "bench_vs_ompl: comparing with OMPL ${OMPL_VERSION}")
+else()
+  message(STATUS "bench_vs_ompl: OMPL not found, sabpi side only")
+endif()
