@@ -27,6 +27,10 @@ class BruteForceIndex {
   /// An empty index over `metric`.
   explicit BruteForceIndex(Metric metric = Metric{}) : metric_(std::move(metric)) {}
 
+  /// Bytes held (capacity).
+  [[nodiscard]] std::size_t memory_bytes() const noexcept {
+    return entries_.capacity() * sizeof(detail::SpatialEntry<P>);
+  }
   /// Removes every point; keeps the memory.
   void clear() noexcept { entries_.clear(); }
   /// Makes room for `n` points.
@@ -68,7 +72,7 @@ class BruteForceIndex {
   [[nodiscard]] Neighbor nearest_neighbor_if(const P& q, Filter&& accept) const {
     Neighbor best;
     for (const auto& e : entries_) {
-      const double d = metric_.distance(q, e.point);
+      const double d = metric_.distance(q, static_cast<P>(e.point));
       if (detail::better(d, e.id, best) && accept(e.id)) best = {e.id, d};
     }
     return best;

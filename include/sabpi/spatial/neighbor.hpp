@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "sabpi/core/packed.hpp"
+
 namespace sabpi {
 
 /// The id a query returns when no point qualifies (empty index, or a filter rejecting all).
@@ -25,10 +27,11 @@ struct Neighbor {
 
 namespace detail {
 
-/// A stored point with its id, kept contiguously so that a leaf scan streams through memory.
+/// A stored point with its id, kept contiguously so that a leaf scan streams through memory;
+/// the point `Packed` (no alignment padding: 40 bytes, not 48, for a 4-D state).
 template <class P>
 struct SpatialEntry {
-  P point;
+  Packed<P> point;
   std::uint32_t id;
 };
 

@@ -66,10 +66,7 @@ class SpatialIndex {
   explicit SpatialIndex(Metric metric = Metric{}, Params params = {})
       : metric_(std::move(metric)), params_(params) {
     assert(params_.leaf_size >= 1 && params_.buffer_size >= 1);
-    if constexpr (uses_tree) {
-      trees_.reserve(max_trees);
-      buffer_.reserve(params_.buffer_size);
-    }
+    // Nothing reserved: a planner keeps two indices per discrete mode, most of them small.
   }
 
   /// Removes every point; keeps the memory of the buffer and of every tree.
@@ -183,12 +180,19 @@ class SpatialIndex {
   [[nodiscard]] const Params& params() const noexcept { return params_; }
   /// The number of k-d trees in the forest (0 without a box bound), O(log n).
   [[nodiscard]] std::size_t num_trees() const noexcept { return num_trees_; }
+  /// Bytes held (capacity, not size: what the process pays).
+  [[nodiscard]] std::size_t memory_bytes() const noexcept {
+    std::size_t bytes = buffer_.capacity() * sizeof(Entry) + trees_.capacity() * sizeof(Tree);
+    for (const Tree& t : trees_)
+      bytes += t.entries.capacity() * sizeof(Entry) + t.nodes.capacity() * sizeof(Node);
+    return bytes;
+  }
 
  private:
   using Entry = detail::SpatialEntry<P>;
   struct Box {
-    P lo;
-    P hi;
+    Packed<P> lo;
+    Packed<P> hi;
   };
   /// A node of a static k-d tree: it covers `entries[begin, end)`, and `box` is the tight box
   /// of those points. An inner node's left child is the next node (pre-order), its right child
@@ -234,9 +238,12 @@ class SpatialIndex {
     }
     Tree& target = slot(first);
     if (first == num_trees_) target.entries.clear();
+    // Exactly the room needed: a doubling would leave up to half of a large tree unused.
+    if (target.entries.capacity() < gathered) target.entries.reserve(gathered);
     for (std::uint32_t t = first + 1; t < num_trees_; ++t) {
       target.entries.insert(target.entries.end(), trees_[t].entries.begin(),
                             trees_[t].entries.end());
+      release_if_large(trees_[t]);
     }
     target.entries.insert(target.entries.end(), buffer_.begin(), buffer_.end());
     buffer_.clear();
@@ -244,10 +251,27 @@ class SpatialIndex {
     build_tree(target);
   }
 
+  /// A merged tree's slot keeps its memory for the next small merges, unless it is large: the
+  /// slots beyond the last tree would otherwise hold about as much memory again as the forest.
+  /// Freeing a large slot costs one allocation when it is next used, against a rebuild of as
+  /// many points.
+  static void release_if_large(Tree& tree) {
+    constexpr std::size_t keep_up_to = 4096;
+    if (tree.entries.capacity() > keep_up_to) {
+      std::vector<Entry>().swap(tree.entries);
+      std::vector<Node>().swap(tree.nodes);
+    }
+  }
+
   void build_tree(Tree& tree) {
     tree.nodes.clear();
     const auto n = static_cast<std::uint32_t>(tree.entries.size());
     build_node(tree, 0, n, tight_box(tree.entries.data(), tree.entries.data() + n));
+    // A large tree gives back what the doubling over-allocated (up to half its nodes' memory);
+    // the copy costs a fraction of the build.
+    if (tree.nodes.size() > 1024 &&
+        tree.nodes.capacity() > tree.nodes.size() + tree.nodes.size() / 4)
+      tree.nodes.shrink_to_fit();
   }
 
   static Box tight_box(const Entry* first, const Entry* last) {
@@ -364,7 +388,7 @@ class SpatialIndex {
       if (!(box.hi[k] > box.lo[k])) continue;
       P mid = box.lo;
       mid[k] = 0.5 * (box.lo[k] + box.hi[k]);
-      const double w = metric_.box_distance_bound(box.lo, mid, mid);
+      const double w = metric_.box_distance_bound(static_cast<P>(box.lo), mid, mid);
       if (w > 0.0 && w > widest) {
         widest = w;
         axis = k;
@@ -374,14 +398,14 @@ class SpatialIndex {
   }
 
   double bound(const P& q, const Box& box) const {
-    return metric_.box_distance_bound(q, box.lo, box.hi);
+    return metric_.box_distance_bound(q, static_cast<P>(box.lo), static_cast<P>(box.hi));
   }
 
   template <class Filter>
   void scan(const Entry* first, const Entry* last, const P& q, Neighbor& best,
             Filter& accept) const {
     for (; first != last; ++first) {
-      const double d = metric_.distance(q, first->point);
+      const double d = metric_.distance(q, static_cast<P>(first->point));
       if (detail::better(d, first->id, best) && accept(first->id)) best = {first->id, d};
     }
   }
