@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -48,18 +49,38 @@ struct WorstCaseBackup {
   }
 };
 
+/// Whether an `AndOrTree` stores each node's terminal value for later (see `AndOrTree`).
+enum class TerminalStorage { keep, drop };
+
 /// \brief An AND/OR tree over node payloads `NodeData` and action payloads `ActionData`.
 ///
 /// V(n) = max(terminal(n), max_a Q(a)) and Q(a) = Backup over a's children, in the order of
 /// `Score`. Values are kept exact by `backup` after each action is complete. An action's children
-/// are stored contiguously: add them right after `add_action`, before any other node. Visit counts
-/// (N(n), N(n, a)) are kept for bandit selection (`UcbSt`).
-template <class NodeData, class ActionData, class Backup = ExpectationBackup>
+/// are stored contiguously: add them right after `add_action`, before any other node (so the
+/// next action's first child ends the range). Visit counts (N(n), N(n, a)) are kept for bandit
+/// selection (`UcbSt`).
+///
+/// The terminal value is only needed again when the best action of a node gets worse, which
+/// never happens when nodes only gain actions and the backup is monotone (expectation, worst
+/// case): a planner that never lowers a value may pass `TerminalStorage::drop` and save 16
+/// bytes per node. Then `recompute` chooses among the actions alone, and the value stays that
+/// of the policy the tree describes (follow `best`), so it is still exact.
+template <class NodeData, class ActionData, class Backup = ExpectationBackup,
+          TerminalStorage Terminals = TerminalStorage::keep>
 class AndOrTree {
+  /// The terminal value's storage when dropped: takes a `Score` and keeps nothing.
+  struct NoTerminal {
+    NoTerminal() = default;
+    constexpr NoTerminal(const Score&) {}  // NOLINT: converts, so that nodes initialise alike
+  };
+
  public:
+  static constexpr bool keeps_terminals = Terminals == TerminalStorage::keep;
+
   struct Node {
     NodeData data;
-    Score terminal;         ///< value if the policy stops here
+    /// Value if the policy stops here (nothing when terminals are dropped).
+    [[no_unique_address]] std::conditional_t<keeps_terminals, Score, NoTerminal> terminal;
     Score value;            ///< V(n)
     double weight;          ///< probability of reaching this node from its action
     ActionId parent;        ///< the action this node is an outcome of (no_id at the root)
@@ -72,8 +93,7 @@ class AndOrTree {
     ActionData data;
     Score q;  ///< Q(n, a)
     NodeId parent;
-    NodeId first_child;
-    std::uint32_t num_children;
+    NodeId first_child;  ///< the children are [first_child, the next action's first_child)
     ActionId next_sibling;
     std::uint32_t visits;  ///< N(n, a)
   };
@@ -96,7 +116,7 @@ class AndOrTree {
   /// Adds an action at node `n` with no outcomes yet.
   ActionId add_action(NodeId n, ActionData data) {
     const auto a = static_cast<ActionId>(actions_.size());
-    actions_.push_back({std::move(data), Backup::start, n, static_cast<NodeId>(nodes_.size()), 0,
+    actions_.push_back({std::move(data), Backup::start, n, static_cast<NodeId>(nodes_.size()),
                         nodes_[n].first_action, 0});
     nodes_[n].first_action = a;
     return a;
@@ -105,10 +125,8 @@ class AndOrTree {
   /// Adds an outcome of the newest action `a` reached with probability `weight`.
   NodeId add_outcome(ActionId a, NodeData data, double weight, Score terminal) {
     const auto id = static_cast<NodeId>(nodes_.size());
-    Action& act = actions_[a];
-    if (a + 1 != actions_.size() || act.first_child + act.num_children != id)
+    if (a + 1 != actions_.size())
       throw std::logic_error("AndOrTree::add_outcome: outcomes must follow their action");
-    ++act.num_children;
     nodes_.push_back({std::move(data), terminal, terminal, weight, a, no_id, no_id, 0});
     return id;
   }
@@ -119,7 +137,7 @@ class AndOrTree {
     while (a != no_id) {
       Action& act = actions_[a];
       Score q = Backup::start;
-      for (NodeId c = act.first_child, end = c + act.num_children; c < end; ++c)
+      for (auto [c, end] = children(a); c < end; ++c)
         q = Backup::fold(q, nodes_[c].weight, nodes_[c].value);
       act.q = q;
       Node& n = nodes_[act.parent];
@@ -147,8 +165,9 @@ class AndOrTree {
 
   /// The children of action a, as a contiguous id range [first, first + count).
   std::pair<NodeId, NodeId> children(ActionId a) const {
-    const Action& act = actions_[a];
-    return {act.first_child, act.first_child + act.num_children};
+    const NodeId end =
+        a + 1 < actions_.size() ? actions_[a + 1].first_child : static_cast<NodeId>(nodes_.size());
+    return {actions_[a].first_child, end};
   }
 
   std::size_t memory_bytes() const {
@@ -158,8 +177,13 @@ class AndOrTree {
  private:
   void recompute(NodeId id) {
     Node& n = nodes_[id];
-    n.value = n.terminal;
-    n.best = no_id;
+    if constexpr (keeps_terminals) {
+      n.value = n.terminal;
+      n.best = no_id;
+    } else {
+      n.value =
+          Score{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    }
     for (ActionId a = n.first_action; a != no_id; a = actions_[a].next_sibling)
       if (actions_[a].q.beats(n.value)) {
         n.value = actions_[a].q;
