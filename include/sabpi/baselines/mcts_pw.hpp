@@ -73,7 +73,7 @@ class MctsPw {
     stats_ = {};
     const State& x0 = problem_.start;
     const BeliefId b0 = problem_.model.initial_belief(x0);
-    tree_.add_root({x0, problem_.model.occupancy(x0), b0, 0, 0},
+    tree_.add_root({x0, problem_.model.occupancy(x0), b0, 0},
                    {problem_.model.accepted_mass(b0), 0.0});
     value_ = problem_.model.accepted_mass(b0);
   }
@@ -171,10 +171,10 @@ class MctsPw {
     if (observations != 0) {
       model.after_observations(b, observations, outcomes_);
       for (const auto& o : outcomes_)
-        tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit, 0}, o.probability,
+        tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit}, o.probability,
                           {model.accepted_mass(o.belief), 0.0});
     } else {
-      tree_.add_outcome(a, {x, occupancy, b, 0, 0}, 1.0, {model.accepted_mass(b), 0.0});
+      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, {model.accepted_mass(b), 0.0});
     }
     return a;
   }
@@ -203,7 +203,7 @@ class MctsPw {
           }
         }
       }
-      at = {x, occupancy, b, 0, 0};
+      at = {x, occupancy, b, 0};
     }
     return model.accepted_mass(at.belief);
   }

@@ -64,6 +64,16 @@ class EstExpander {
 
   std::size_t size() const { return size_; }
 
+  /// Bytes held by the cells (about: the hash maps' nodes are estimated).
+  std::size_t memory_bytes() const {
+    std::size_t bytes = modes_.capacity() * sizeof(Mode);
+    for (const Mode& m : modes_) {
+      bytes += m.cells.capacity() * sizeof(m.cells[0]) + m.cell_of_key.size() * 32;
+      for (const auto& cell : m.cells) bytes += cell.capacity() * sizeof(std::uint32_t);
+    }
+    return bytes;
+  }
+
   template <class S>
   std::uint32_t select(Rng& rng, S&) {
     std::uint32_t s;

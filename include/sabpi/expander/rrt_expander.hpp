@@ -66,7 +66,6 @@ class RrtExpander {
     for (std::uint32_t s : active_) {
       modes_[s].active = false;
       modes_[s].local.clear();
-      modes_[s].local_ids.clear();
     }
     active_.clear();
     size_ = 0;
@@ -78,24 +77,21 @@ class RrtExpander {
     if (modes_[s].active) return;
     modes_[s].active = true;
     active_.push_back(s);
-    size_ += modes_[s].ids.size();
+    size_ += modes_[s].index.size();
   }
 
   /// A node of `mode` at state x joins that mode's tree for good.
   void add(std::uint32_t id, const State& x, std::uint32_t mode) {
     const std::uint32_t s = slot(mode);
     Mode& m = modes_[s];
-    m.index.insert(x, static_cast<std::uint32_t>(m.ids.size()));
-    m.ids.push_back(id);
+    m.index.insert(x, id);
     if (m.active) ++size_;
   }
 
   /// A node of `mode` that is in the selected subtree (or descends from one that is during
   /// this iteration); it should also have been `add`ed.
   void add_local(std::uint32_t id, const State& x, std::uint32_t mode) {
-    Mode& m = modes_[slot(mode)];
-    m.local.insert(x, static_cast<std::uint32_t>(m.local_ids.size()));
-    m.local_ids.push_back(id);
+    modes_[slot(mode)].local.insert(x, id);
   }
 
   /// Whether the last `select` searched the subtree's own nodes.
@@ -104,31 +100,37 @@ class RrtExpander {
   /// Number of nodes in the active modes.
   std::size_t size() const { return size_; }
 
+  /// Bytes held by the modes' indices.
+  std::size_t memory_bytes() const {
+    std::size_t bytes =
+        modes_.capacity() * sizeof(Mode) + active_.capacity() * sizeof(std::uint32_t);
+    for (const Mode& m : modes_) bytes += m.index.memory_bytes() + m.local.memory_bytes();
+    return bytes + slot_of_mode_.size() * 3 * sizeof(std::uint64_t);  // about, for the map
+  }
+
   template <class S>
   std::uint32_t select(Rng& rng, S& sampler) {
     // Uniform over the active modes that hold a node.
     std::uint32_t s;
     do {
       s = active_[active_.size() > 1 ? rng.below(active_.size()) : 0];
-    } while (modes_[s].ids.empty());
+    } while (modes_[s].index.empty());
     const Mode& m = modes_[s];
     const State target = sampler.sample_state(rng);
-    last_local_ = !m.local_ids.empty() && (rng() >> 63) != 0;
-    return last_local_ ? m.local_ids[m.local.nearest(target)] : m.ids[m.index.nearest(target)];
+    last_local_ = !m.local.empty() && (rng() >> 63) != 0;
+    return last_local_ ? m.local.nearest(target) : m.index.nearest(target);
   }
 
  private:
   struct Mode {
-    Index index;
-    std::vector<std::uint32_t> ids;  ///< tree node of each point in the index
-    Index local;                     ///< this iteration's subtree nodes of the mode
-    std::vector<std::uint32_t> local_ids;
+    Index index;  ///< every node of the mode, under its tree node id
+    Index local;  ///< this iteration's subtree nodes of the mode
     bool active = false;
   };
 
   std::uint32_t slot(std::uint32_t mode) {
     auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
-    if (fresh) modes_.push_back({Index(metric_), {}, Index(metric_), {}, false});
+    if (fresh) modes_.push_back({Index(metric_), Index(metric_), false});
     return it->second;
   }
 

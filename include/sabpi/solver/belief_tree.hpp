@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "sabpi/concepts/concepts.hpp"
+#include "sabpi/core/packed.hpp"
 #include "sabpi/policy/policy.hpp"
 #include "sabpi/tree/and_or_tree.hpp"
 
@@ -29,19 +31,20 @@ struct Statistics {
   std::size_t bytes = 0;  ///< tree, beliefs and index
 };
 
-/// Node and action payloads of the belief tree.
+/// Node and action payloads of the belief tree. Vectors are stored `Packed` (without
+/// Eigen's alignment padding): a tree holds millions of them.
 template <class State>
 struct BeliefNode {
-  State x;
+  Packed<State> x;
   RegionMask occupancy;
   BeliefId belief;
   std::uint32_t outcome;  ///< observation outcome code; bit 31 set when observed
-  std::uint32_t mode;     ///< dense id of the discrete state (belief, occupancy), see SaBPI::mode
 };
 
 template <class Control>
 struct ControlAction {
-  Control u;
+  using ControlType = Control;
+  Packed<Control> u;
   std::uint32_t steps;
 };
 
@@ -98,7 +101,7 @@ Propagated<typename D::State> propagate(const D& dynamics, const M& model,
 template <class Tree, class M, class State, class Choose>
 auto extract_policy(const Tree& tree, const M& model, const State& start, double dt,
                     Choose choose) {
-  using Control = decltype(tree.action(0).data.u);
+  using Control = typename std::remove_cvref_t<decltype(tree.action(0).data)>::ControlType;
   Policy<State, Control> out(start, dt);
   auto& nodes = out.nodes();
   auto make = [&](NodeId id) {

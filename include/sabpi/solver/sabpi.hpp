@@ -188,7 +188,9 @@ class BeliefTreePlanner {
  public:
   using State = typename D::State;
   using Control = typename D::Control;
-  using Tree = AndOrTree<BeliefNode<State>, ControlAction<Control>, typename Semantics::Backup>;
+  /// Values only rise here (nodes gain actions, backups are monotone): no terminal values kept.
+  using Tree = AndOrTree<BeliefNode<State>, ControlAction<Control>, typename Semantics::Backup,
+                         TerminalStorage::drop>;
   using PolicyType = Policy<State, Control>;
   using ProgressCallback = std::function<void(const Progress&)>;
 
@@ -226,9 +228,9 @@ class BeliefTreePlanner {
     const BeliefId b0 = problem_.model.initial_belief(x0);
     mode_of_.clear();
     const RegionMask occ0 = problem_.model.occupancy(x0);
-    tree_.add_root({x0, occ0, b0, 0, mode(b0, occ0)}, Semantics::leaf(problem_.model, b0));
+    tree_.add_root({x0, occ0, b0, 0}, Semantics::leaf(problem_.model, b0));
     expander_.reset();
-    if (improvable(0)) expander_.add(0, x0, tree_.node(0).data.mode);
+    if (improvable(0)) expander_.add(0, x0, mode(b0, occ0));
     refresh_value();
   }
 
@@ -283,7 +285,12 @@ class BeliefTreePlanner {
     return s;
   }
 
-  std::size_t memory_bytes() const { return tree_.memory_bytes() + problem_.model.memory_bytes(); }
+  /// Bytes held by the tree, the beliefs and the expander's indices (what `max_bytes` caps).
+  std::size_t memory_bytes() const {
+    std::size_t bytes = tree_.memory_bytes() + problem_.model.memory_bytes();
+    if constexpr (requires { expander_.memory_bytes(); }) bytes += expander_.memory_bytes();
+    return bytes;
+  }
 
   const Tree& tree() const { return tree_; }
   /// The search's own value of the root (for SaBRS: won or not, not a probability).
@@ -300,8 +307,9 @@ class BeliefTreePlanner {
       for (NodeId n : subtree_)
         if (improvable(n)) {
           const auto& d = tree_.node(n).data;
-          expander_.activate(d.mode);
-          expander_.add_local(n, d.x, d.mode);
+          const std::uint32_t m = mode(d.belief, d.occupancy);
+          expander_.activate(m);
+          expander_.add_local(n, d.x, m);
         }
     } else {
       expander_.activate(0);  // one mode: every node that can improve
@@ -384,18 +392,16 @@ class BeliefTreePlanner {
     if (observations != 0) {
       model.after_observations(b, observations, outcomes_);
       for (const auto& o : outcomes_)
-        tree_.add_outcome(
-            a, {x, occupancy, o.belief, o.code | observed_bit, mode(o.belief, occupancy)},
-            o.probability, Semantics::leaf(model, o.belief));
+        tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit}, o.probability,
+                          Semantics::leaf(model, o.belief));
     } else {
-      tree_.add_outcome(a, {x, occupancy, b, 0, mode(b, occupancy)}, 1.0,
-                        Semantics::leaf(model, b));
+      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, Semantics::leaf(model, b));
     }
     tree_.backup(a);
     // New nodes join the subtree being grown; a guard starts a new mode.
     for (auto c = first; c < tree_.num_nodes(); ++c) {
       if (!improvable(c)) continue;
-      const std::uint32_t m = tree_.node(c).data.mode;
+      const std::uint32_t m = mode(tree_.node(c).data.belief, occupancy);
       expander_.add(c, x, m);
       expander_.activate(m);
       if (local) expander_.add_local(c, x, m);
