@@ -114,11 +114,13 @@ using DoorKey = sabpi::DoorKeyDynamics;
 // ---- Sampler ---------------------------------------------------------------------------
 
 struct NoDuration {
+  NoDuration(const DoorKey&, const Eigen::Vector2d&, const Eigen::Vector2d&) {}
   Eigen::Vector2d sample_state(sabpi::Rng&) { return {}; }
   Eigen::Vector2d sample_control(sabpi::Rng&) { return {}; }
 };
 
 struct WrongStateSampler {
+  WrongStateSampler(const DoorKey&, const Eigen::Vector2d&, const Eigen::Vector2d&) {}
   Eigen::Vector3d sample_state(sabpi::Rng&) { return {}; }
   Eigen::Vector2d sample_control(sabpi::Rng&) { return {}; }
   double sample_duration(sabpi::Rng&, double t) { return t; }

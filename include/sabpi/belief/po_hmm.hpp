@@ -25,23 +25,6 @@
 
 namespace sabpi {
 
-/// One support point of a belief: environment state e, its automaton state q(e), P(e).
-/// Given the trajectory, q is a function of e (the automaton is deterministic), so the joint
-/// belief over (q, e) needs one entry per environment state in the support.
-struct BeliefEntry {
-  std::uint32_t env;
-  AutomatonState q;
-  double p;
-};
-
-/// A read-only view of one interned belief.
-struct BeliefView {
-  std::uint64_t memory;  ///< bit k set iff observation region k has been visited
-  std::span<const BeliefEntry> entries;
-  double accepted;  ///< mass on accepting automaton states
-  double trapped;   ///< mass on trap states
-};
-
 /// A named region with its label per environment state.
 template <class R>
 struct LabeledRegion {

@@ -6,6 +6,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sabpi/random/rng.hpp"
@@ -71,13 +72,17 @@ concept IndexableDynamics = Dynamics<D> && requires(const D& d, const typename D
 
 /// \brief Random states, controls and durations for the Explore step.
 ///
-/// Must provide: `sample_state(rng)` (the RRT bias target), `sample_control(rng)` (in the
-/// control box), `sample_duration(rng, t_max)` (in (0, t_max]).
+/// Must provide: construction as `S(dynamics, lo, hi)` from the dynamics and the problem's
+/// sampling box (how every planner builds its sampler), `sample_state(rng)` (the RRT bias
+/// target), `sample_control(rng)` (in the control box), `sample_duration(rng, t_max)` (in
+/// (0, t_max]).
 /// The compiler cannot check: that samples depend only on `rng` (determinism per seed), and
 /// that they cover the spaces (asymptotic optimality needs positive density everywhere).
 /// Satisfied by: `UniformSampler<D>`.
 template <class S, class D>
-concept Sampler = Dynamics<D> && requires(S& s, Rng& rng, double t_max) {
+concept Sampler = Dynamics<D> &&
+    std::constructible_from<S, const D&, const typename D::State&, const typename D::State&> &&
+    requires(S& s, Rng& rng, double t_max) {
   { s.sample_state(rng) } -> std::convertible_to<typename D::State>;
   { s.sample_control(rng) } -> std::convertible_to<typename D::Control>;
   { s.sample_duration(rng, t_max) } -> std::convertible_to<double>;
@@ -88,9 +93,12 @@ concept Sampler = Dynamics<D> && requires(S& s, Rng& rng, double t_max) {
 /// Nodes belong to modes, dense ids of the discrete states (belief, occupied regions). Must
 /// provide: construction from the dynamics; `reset()` (a new solve); `add(id, x, mode)` (a node
 /// that can still improve joins `mode` for good); `clear()` and `activate(mode)` (the modes the
-/// selected policy subtree reaches); `size()` (nodes in active modes); and `select(rng, sampler)`
-/// (precondition: size() > 0) returning the node to expand. The compiler cannot check: that
-/// `select` returns a node of an active mode, and that it depends only on its inputs and `rng`.
+/// selected policy subtree reaches); `add_local(id, x, mode)` (a node of the selected subtree
+/// itself); `size()` (nodes in active modes); `select(rng, sampler)` (precondition:
+/// size() > 0) returning the node to expand; and `last_was_local()` (the last `select` searched
+/// the subtree's own nodes). An expander with no use for the local nodes defines `add_local`
+/// and `last_was_local` as no-ops. The compiler cannot check: that `select` returns a node of
+/// an active mode, and that it depends only on its inputs and `rng`.
 /// Satisfied by: `RrtExpander<D>`, `EstExpander<D>`.
 template <class E, class D, class S>
 concept Expander = Dynamics<D> && std::constructible_from<E, const D&> &&
@@ -99,8 +107,10 @@ concept Expander = Dynamics<D> && std::constructible_from<E, const D&> &&
   e.clear();
   e.activate(id);
   e.add(id, x, id);
+  e.add_local(id, x, id);
   { e.size() } -> std::convertible_to<std::size_t>;
   { e.select(rng, s) } -> std::convertible_to<std::uint32_t>;
+  { e.last_was_local() } -> std::convertible_to<bool>;
 };
 
 /// A belief over (automaton state, environment state) with memory bits, interned by a
@@ -116,16 +126,36 @@ struct ObservationOutcome {
   BeliefId belief;
 };
 
+/// One support point of a belief: environment state e, its automaton state q(e), P(e).
+/// Given the trajectory, q is a function of e (the automaton is deterministic), so the joint
+/// belief over (q, e) needs one entry per environment state in the support.
+struct BeliefEntry {
+  std::uint32_t env;
+  AutomatonState q;
+  double p;
+};
+
+/// A read-only view of one interned belief.
+struct BeliefView {
+  std::uint64_t memory;  ///< bit k set iff observation region k has been visited
+  std::span<const BeliefEntry> entries;
+  double accepted;  ///< mass on accepting automaton states
+  double trapped;   ///< mass on trap states
+};
+
 /// \brief The partially observable semantics: labels, observations and the belief over the
 /// joint (automaton state, environment state) (DESIGN §2).
 ///
-/// Must provide, for its `State`:
+/// Must provide, for its `State`, copy construction (the oracle plans on a copy) and:
 /// - `occupancy(x)`: the labeled regions containing x (a change is a letter guard);
 /// - `pending_observations(x, b)`: observation regions containing x whose memory bit is 0;
 /// - `initial_belief(x0)`, `after_letter(b, occupancy)` (the DFA jump for each environment
 ///   state), `after_observations(b, regions, out)` (the Bayes update, one outcome per
 ///   observation result with non-zero probability, replacing the contents of `out`);
 /// - `accepted_mass(b)`, `trapped_mass(b)`;
+/// - the interned beliefs: `belief(b)` (a `BeliefView`, read to extract the policy),
+///   `clear_beliefs()` (a solve restarts; ids become invalid), `num_beliefs()` and
+///   `memory_bytes()` (statistics and the memory limit);
 /// - for execution in a true environment `e`: `num_environments()`, `sample_environment(rng)`,
 ///   `unvisited_observations(x, memory)` (as `pending_observations` for given memory bits),
 ///   `initial_automaton_state(x0, e)`, `automaton_step(q, occupancy, e)` (accepting states
@@ -135,9 +165,9 @@ struct ObservationOutcome {
 /// codes agree between planning and execution, that equal beliefs get equal ids.
 /// Satisfied by: `PoHmm`.
 template <class M>
-concept BeliefModel = requires(M& m, const M& cm, const typename M::State& x, BeliefId b,
-                               RegionMask regions, std::vector<ObservationOutcome>& out,
-                               std::size_t e, AutomatonState q, Rng& rng) {
+concept BeliefModel = std::copy_constructible<M> &&
+    requires(M& m, const M& cm, const typename M::State& x, BeliefId b, RegionMask regions,
+             std::vector<ObservationOutcome>& out, std::size_t e, AutomatonState q, Rng& rng) {
   typename M::State;
   { cm.occupancy(x) } -> std::same_as<RegionMask>;
   { cm.pending_observations(x, b) } -> std::same_as<RegionMask>;
@@ -146,6 +176,10 @@ concept BeliefModel = requires(M& m, const M& cm, const typename M::State& x, Be
   m.after_observations(b, regions, out);
   { cm.accepted_mass(b) } -> std::convertible_to<double>;
   { cm.trapped_mass(b) } -> std::convertible_to<double>;
+  { cm.belief(b) } -> std::same_as<BeliefView>;
+  m.clear_beliefs();
+  { cm.num_beliefs() } -> std::convertible_to<std::size_t>;
+  { cm.memory_bytes() } -> std::convertible_to<std::size_t>;
   { cm.num_environments() } -> std::convertible_to<std::size_t>;
   { cm.sample_environment(rng) } -> std::convertible_to<std::size_t>;
   { cm.initial_automaton_state(x, e) } -> std::convertible_to<AutomatonState>;
