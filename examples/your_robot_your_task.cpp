@@ -33,8 +33,7 @@ int main() {
 
   auto task = sabpi::ExplicitDfa::from_ltlf("!closed U open");
   auto env = sabpi::Environment::independent_booleans({"a_open"}, {0.5});
-  sabpi::Propositions props(task, {"open", "closed"});
-  Model model(std::move(task), env, props);
+  Model model(std::move(task), env, {"open", "closed"});  // the problem's propositions
   const sabpi::Letter open = model.letter_of({"open"}), closed = model.letter_of({"closed"});
   model.add_labeled_region("lab_a", sabpi::box({0, 1}, {0.5, 7.5}, {2.5, 9.5}),
                            [=](std::size_t e) { return e == 1 ? open : closed; });

@@ -53,10 +53,31 @@ class PoHmm {
   using Automaton = A;
   using RegionType = R;
 
+  /// The model of `automaton` over `environment`; `propositions` are the problem's
+  /// proposition names, bound to the automaton's atoms by name (`Propositions`). A formula
+  /// atom that is not declared throws `UnknownAtomError`.
+  PoHmm(A automaton, Environment environment, std::vector<std::string> propositions)
+      : automaton_(std::move(automaton)),
+        environment_(std::move(environment)),
+        propositions_(automaton_, std::move(propositions)) {}
+
+  /// As above, with propositions bound beforehand. They must come from an automaton with the
+  /// same atoms: a `Propositions` built from a moved-from automaton throws ValidationError
+  /// here instead of silently binding every proposition to no letter bit.
   PoHmm(A automaton, Environment environment, Propositions propositions)
       : automaton_(std::move(automaton)),
         environment_(std::move(environment)),
-        propositions_(std::move(propositions)) {}
+        propositions_(std::move(propositions)) {
+    if constexpr (requires { automaton_.atoms(); }) {
+      const auto& atoms = automaton_.atoms();
+      const auto& bound = propositions_.atoms();
+      detail::require(std::equal(atoms.begin(), atoms.end(), bound.begin(), bound.end()),
+                      "propositions.atoms", list_text(bound),
+                      "differ from the automaton's atoms " + list_text(atoms) +
+                          " (built from a moved-from automaton?): pass the proposition names "
+                          "to PoHmm instead");
+    }
+  }
 
   /// A region whose label is the same in every environment state.
   std::size_t add_labeled_region(std::string name, R region,
@@ -312,6 +333,12 @@ class PoHmm {
     double progress;
     double worst_distance;
   };
+
+  static std::string list_text(const std::vector<std::string>& names) {
+    std::string out = "{";
+    for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+    return out + "}";
+  }
 
   void check_region(const R& region, const std::string& what) const {
     if constexpr (requires { region.max_axis(); } && State::RowsAtCompileTime > 0) {

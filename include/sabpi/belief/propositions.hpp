@@ -20,6 +20,10 @@ namespace sabpi {
 /// bit of proposition p is the bit of the atom named p, or 0 when the task does not mention
 /// p; an atom the problem does not declare throws `UnknownAtomError` naming it. For an automaton
 /// without names, proposition i is bit i.
+///
+/// Usually built by `PoHmm` itself, from the automaton it holds (its constructor that takes the
+/// proposition names). Built by hand, it must be built from the very automaton given to the
+/// model, before that automaton is moved; `PoHmm` checks that the atoms agree.
 class Propositions {
  public:
   Propositions() = default;
@@ -29,6 +33,7 @@ class Propositions {
       : names_(std::move(declared)) {
     bits_.assign(names_.size(), 0);
     if constexpr (requires { automaton.atoms(); }) {
+      atoms_.assign(automaton.atoms().begin(), automaton.atoms().end());
       bits_ = bind_atoms(automaton, names_).bits;  // throws UnknownAtomError naming the atom
     } else {
       detail::require(names_.size() <= 32, "propositions", names_.size(), "at most 32");
@@ -48,10 +53,13 @@ class Propositions {
   }
 
   const std::vector<std::string>& names() const { return names_; }
+  /// The atoms of the automaton these were bound to (empty for an automaton without names).
+  const std::vector<std::string>& atoms() const { return atoms_; }
 
  private:
   std::vector<std::string> names_;
   std::vector<Letter> bits_;
+  std::vector<std::string> atoms_;
 };
 
 }  // namespace sabpi

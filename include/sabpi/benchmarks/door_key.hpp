@@ -63,8 +63,7 @@ Problem<DoorKeyDynamics, DoorKeyModel<A>> door_key(A automaton, const DoorKeyPar
   std::vector<std::string> names;
   for (std::size_t i = 0; i < keys; ++i) names.push_back("key" + std::to_string(i));
   Environment env(params.key_prior, names);
-  Propositions props(automaton, {"door", "correctkey"});
-  DoorKeyModel<A> model(std::move(automaton), env, props);
+  DoorKeyModel<A> model(std::move(automaton), env, {"door", "correctkey"});
   const auto key_regions = door_key_key_regions(keys);
   const Letter correct = model.letter_of({"correctkey"});
   for (std::size_t i = 0; i < keys; ++i) {

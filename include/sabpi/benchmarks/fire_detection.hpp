@@ -182,8 +182,7 @@ Problem<FireDetectionDynamics, FireDetectionModel<A>> fire_detection(
   std::vector<std::string> vars;
   for (std::size_t i = 0; i < n; ++i) vars.push_back("fire" + std::to_string(i));
   Environment env = Environment::independent_booleans(vars, params.site_prior);
-  Propositions props(automaton, {"obs", "a", "b", "fire"});
-  FireDetectionModel<A> model(std::move(automaton), env, props);
+  FireDetectionModel<A> model(std::move(automaton), env, {"obs", "a", "b", "fire"});
 
   const Letter a = model.letter_of({"a"}), b = model.letter_of({"b"});
   const Letter fire = model.letter_of({"fire"});

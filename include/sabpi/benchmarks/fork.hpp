@@ -96,8 +96,7 @@ Problem<ForkDynamics, ForkModel<A>> fork(A automaton, const ForkParams& params =
                   "must be > 0");
   Environment env = Environment::independent_booleans({"left_blocked", "right_blocked"},
                                                       {params.left_blocked, params.right_blocked});
-  Propositions props(automaton, {"obs", "exit"});
-  ForkModel<A> model(std::move(automaton), env, props);
+  ForkModel<A> model(std::move(automaton), env, {"obs", "exit"});
   const Letter obs = model.letter_of({"obs"});
   model.add_labeled_region("left_passage", fork_left_passage(),
                            [=](std::size_t e) { return (e & 1U) ? obs : Letter{0}; });

@@ -102,8 +102,7 @@ Problem<RockSampleDynamics, RockSampleModel<A>> rock_sample(A automaton,
   std::vector<std::string> variables;
   for (std::size_t i = 0; i < rocks; ++i) variables.push_back("good" + std::to_string(i));
   Environment env = Environment::independent_booleans(variables, params.good_prior);
-  Propositions props(automaton, {"fuel", "sample", "good"});
-  RockSampleModel<A> model(std::move(automaton), env, props);
+  RockSampleModel<A> model(std::move(automaton), env, {"fuel", "sample", "good"});
   model.add_labeled_region("fuel", rock_sample_fuel_region(), {"fuel"});
   const Letter sample = model.letter_of({"sample"});
   const Letter sample_good = model.letter_of({"sample", "good"});
