@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "sabpi/concepts/concepts.hpp"
 #include "sabpi/policy/policy.hpp"
+#include "sabpi/problem/problem.hpp"
 #include "sabpi/random/rng.hpp"
 
 namespace sabpi {
@@ -78,6 +80,14 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
     result.standard_error = std::sqrt(p * (1 - p) / static_cast<double>(runs));
   }
   return result;
+}
+
+/// `evaluate_policy` with the dynamics and the model of `problem` (e.g. `solver.problem()`).
+template <Dynamics D, BeliefModel M>
+MonteCarloResult evaluate_policy(const Problem<D, M>& problem,
+                                 const Policy<typename D::State, typename D::Control>& policy,
+                                 std::size_t runs, Rng rng) {
+  return evaluate_policy(problem.dynamics, problem.model, policy, runs, std::move(rng));
 }
 
 }  // namespace sabpi
