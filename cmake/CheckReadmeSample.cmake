@@ -1,5 +1,6 @@
-# Fails unless README.md's first ```cpp block is exactly the lines of
-# examples/readme_sample.cpp between "// README-BEGIN" and "// README-END".
+# Fails unless the first ```cpp block of README.md, and that of docs/getting-started.md (its
+# copy, "Ten lines"), is exactly the lines of examples/readme_sample.cpp between
+# "// README-BEGIN" and "// README-END".
 # Usage: cmake -DSOURCE_DIR=<repo> -P CheckReadmeSample.cmake
 file(READ "${SOURCE_DIR}/examples/readme_sample.cpp" sample)
 string(FIND "${sample}" "// README-BEGIN\n" begin)
@@ -10,16 +11,18 @@ endif()
 math(EXPR begin "${begin} + 16")
 math(EXPR length "${end} - ${begin}")
 string(SUBSTRING "${sample}" ${begin} ${length} expected)
-file(READ "${SOURCE_DIR}/README.md" readme)
-string(FIND "${readme}" "```cpp\n" open)
-if(open EQUAL -1)
-  message(FATAL_ERROR "README.md has no ```cpp block")
-endif()
-math(EXPR open "${open} + 7")
-string(SUBSTRING "${readme}" ${open} -1 rest)
-string(FIND "${rest}" "```" close)
-string(SUBSTRING "${rest}" 0 ${close} actual)
-if(NOT actual STREQUAL expected)
-  message(FATAL_ERROR "README.md's code sample differs from examples/readme_sample.cpp:\n"
-                      "--- README.md\n${actual}--- examples/readme_sample.cpp\n${expected}")
-endif()
+foreach(_doc README.md docs/getting-started.md)
+  file(READ "${SOURCE_DIR}/${_doc}" readme)
+  string(FIND "${readme}" "```cpp\n" open)
+  if(open EQUAL -1)
+    message(FATAL_ERROR "${_doc} has no ```cpp block")
+  endif()
+  math(EXPR open "${open} + 7")
+  string(SUBSTRING "${readme}" ${open} -1 rest)
+  string(FIND "${rest}" "```" close)
+  string(SUBSTRING "${rest}" 0 ${close} actual)
+  if(NOT actual STREQUAL expected)
+    message(FATAL_ERROR "${_doc}'s code sample differs from examples/readme_sample.cpp:\n"
+                        "--- ${_doc}\n${actual}--- examples/readme_sample.cpp\n${expected}")
+  endif()
+endforeach()

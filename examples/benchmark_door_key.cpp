@@ -9,12 +9,10 @@
 #include <cstdio>
 
 int main() {
-  using Solver = sabpi::SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>>;
-  Solver solver(sabpi::door_key(), {.seed = 3});
+  auto solver = sabpi::make_sabpi(sabpi::door_key(), {.seed = 3});
   const auto result = solver.solve({.iterations = 60});
   const auto policy = solver.policy();
-  const auto mc = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model, policy,
-                                         20000, sabpi::Rng(1));
+  const auto mc = sabpi::evaluate_policy(solver.problem(), policy, 20000, sabpi::Rng(1));
   const double optimum = 1.0;
   std::printf("%s: value %.5f after %llu iterations, %zu nodes, %.2f s (optimum %.5f)\n",
               solver.problem().name.c_str(), result.value,

@@ -69,15 +69,11 @@ int main() {
               same ? "yes" : "NO");
 
   const sabpi::Limits limits{.iterations = 60, .target_value = 1.0};
-  using Mine = sabpi::DoorKeyModel<DoorKeyAutomaton>;
-  sabpi::SaBPI<sabpi::DoorKeyDynamics, Mine> solver(sabpi::door_key(DoorKeyAutomaton{}),
-                                                    {.seed = 3});
+  auto solver = sabpi::make_sabpi(sabpi::door_key(DoorKeyAutomaton{}), {.seed = 3});
   const auto result = solver.solve(limits);
-  using Theirs = sabpi::DoorKeyModel<sabpi::ExplicitDfa>;
-  sabpi::SaBPI<sabpi::DoorKeyDynamics, Theirs> reference(sabpi::door_key(compiled), {.seed = 3});
+  auto reference = sabpi::make_sabpi(sabpi::door_key(compiled), {.seed = 3});
   const auto expected = reference.solve(limits);
-  const auto mc = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model,
-                                         solver.policy(), 20000, sabpi::Rng(1));
+  const auto mc = sabpi::evaluate_policy(solver.problem(), solver.policy(), 20000, sabpi::Rng(1));
   std::printf("value %.4f after %llu iterations (compiled DFA: %.4f after %llu)\n", result.value,
               static_cast<unsigned long long>(result.statistics.iterations), expected.value,
               static_cast<unsigned long long>(expected.statistics.iterations));

@@ -4,11 +4,9 @@
 #include <cstdio>
 #include <sabpi/sabpi.hpp>
 int main() {  // Door-Key: find the correct one of three keys, then go through the door
-  sabpi::SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>> solver(
-      sabpi::door_key(), {.seed = 1});
+  auto solver = sabpi::make_sabpi(sabpi::door_key(), {.seed = 1});
   auto result = solver.solve({.seconds = 1.0});  // anytime: stop when you like
-  auto check = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model,
-                                      solver.policy(), 10000, sabpi::Rng(1));
+  auto check = sabpi::evaluate_policy(solver.problem(), solver.policy(), 10000, sabpi::Rng(1));
   std::printf("P(success) = %.3f, Monte-Carlo %.3f\n", result.value, check.success_rate);
 }
 // README-END

@@ -48,11 +48,10 @@ int main() {
                                        .start = {5, 1, std::numbers::pi / 2},  // facing +y
                                        .sample_lower = {0, 0, -std::numbers::pi},
                                        .sample_upper = {10, 10, std::numbers::pi}};
-  sabpi::SaBPI<Robot, Model> solver(std::move(problem), {.seed = 7});
+  auto solver = sabpi::make_sabpi(std::move(problem), {.seed = 7});
   const auto result = solver.solve({.iterations = 30, .target_value = 0.9});
   const auto policy = solver.policy();
-  const auto mc = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model, policy,
-                                         20000, sabpi::Rng(1));
+  const auto mc = sabpi::evaluate_policy(solver.problem(), policy, 20000, sabpi::Rng(1));
   std::printf("value %.4f after %llu iterations (%s); Monte-Carlo %.4f +- %.4f, %zu mismatches\n",
               result.value, static_cast<unsigned long long>(result.statistics.iterations),
               sabpi::to_string(result.reason), mc.success_rate, mc.standard_error, mc.mismatches);
