@@ -184,6 +184,10 @@ static_assert(!CanSolve<Robot, MinimalModel, MinimalSampler, NoLocalExpander>);
 static_assert(!CanSolve<Robot, NoClearBeliefs>);
 static_assert(CanPose<MinimalModel>);
 static_assert(!CanPose<NoClearBeliefs>);
+static_assert(sabpi::BeliefModelFor<MinimalModel, Robot>);
+static_assert(sabpi::BeliefModel<sabpi::PoHmm<Eigen::Vector3d, sabpi::ExplicitDfa>>);
+static_assert(!sabpi::BeliefModelFor<sabpi::PoHmm<Eigen::Vector3d, sabpi::ExplicitDfa>, Robot>);
+static_assert(!CanPose<sabpi::PoHmm<Eigen::Vector3d, sabpi::ExplicitDfa>>);
 
 // Whatever satisfies the concepts compiles everywhere the library uses them: every member of
 // every planner, and the free functions that read a model.

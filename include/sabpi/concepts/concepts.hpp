@@ -189,4 +189,14 @@ concept BeliefModel = std::copy_constructible<M> &&
   { cm.is_accepting(q) } -> std::convertible_to<bool>;
 };
 
+/// \brief A `BeliefModel` over the states of the robot `D`: `M::State` is `D::State`.
+///
+/// The solver passes the robot's states to the model; a model of another state type would
+/// compile through Eigen's converting constructor and fail deep inside Eigen, or not at all
+/// for dynamic sizes. `Problem<D, M>` requires it.
+/// Satisfied by: `PoHmm<D::State, A, R>`.
+template <class M, class D>
+concept BeliefModelFor =
+    BeliefModel<M> && Dynamics<D> && std::same_as<typename M::State, typename D::State>;
+
 }  // namespace sabpi

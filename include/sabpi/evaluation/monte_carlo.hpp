@@ -29,7 +29,7 @@ struct MonteCarloResult {
 /// prior, integrates the policy's controls from its start with `dynamics` (never reading a
 /// state stored in the policy), steps the automaton on the true labels, samples each
 /// observation from Z(. | e), and follows the branch the observations select.
-template <Dynamics D, BeliefModel M>
+template <Dynamics D, BeliefModelFor<D> M>
 MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
                                  const Policy<typename D::State, typename D::Control>& policy,
                                  std::size_t runs, Rng rng) {
@@ -83,7 +83,7 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
 }
 
 /// `evaluate_policy` with the dynamics and the model of `problem` (e.g. `solver.problem()`).
-template <Dynamics D, BeliefModel M>
+template <Dynamics D, BeliefModelFor<D> M>
 MonteCarloResult evaluate_policy(const Problem<D, M>& problem,
                                  const Policy<typename D::State, typename D::Control>& policy,
                                  std::size_t runs, Rng rng) {

@@ -14,8 +14,9 @@ namespace sabpi {
 /// \brief Everything a solver needs to know about one planning instance.
 ///
 /// `model` joins the task automaton with the hidden environment (`PoHmm`); `sample_lower`
-/// and `sample_upper` bound the states the RRT bias samples.
-template <Dynamics D, BeliefModel M>
+/// and `sample_upper` bound the states the RRT bias samples. The model's `State` must be the
+/// robot's (`BeliefModelFor`).
+template <Dynamics D, BeliefModelFor<D> M>
 struct Problem {
   using DynamicsType = D;
   using ModelType = M;
