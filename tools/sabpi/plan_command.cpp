@@ -1,5 +1,6 @@
 // `sabpi plan`: solve one benchmark instance with SaBPI and report the policy's exact value,
-// optionally checked by Monte-Carlo execution and exported as JSON (docs/policy-json.md).
+// optionally checked by Monte-Carlo execution, exported as JSON (docs/policy-json.md) and
+// drawn as SVG pictures (policy_svg.hpp).
 
 #include <algorithm>
 #include <cerrno>
@@ -30,6 +31,7 @@
 
 #include "command_registry.hpp"
 #include "environments.hpp"
+#include "policy_svg.hpp"
 #include "progress.hpp"
 
 namespace {
@@ -52,6 +54,8 @@ struct PlanOptions {
   std::optional<std::size_t> max_megabytes;
   std::string report = "text";
   std::string policy_json;
+  std::string svg;       // the workspace with the policy's trajectories
+  std::string svg_tree;  // the policy tree
   bool quiet = false;
 };
 
@@ -122,15 +126,19 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     throw;  // the built-in problem itself is invalid: a bug, status 1
   }
 
-  // Open the policy file before solving, so that a bad path fails in a second, not after
+  // Open the output files before solving, so that a bad path fails in a second, not after
   // the whole time budget.
-  std::ofstream policy_file;
-  if (!opt.policy_json.empty()) {
-    policy_file.open(opt.policy_json, std::ios::out | std::ios::trunc);
-    if (!policy_file)
-      throw std::runtime_error("cannot write the policy file '" + opt.policy_json +
+  const auto open_output = [](std::ofstream& file, const std::string& path, const char* what) {
+    if (path.empty()) return;
+    file.open(path, std::ios::out | std::ios::trunc);
+    if (!file)
+      throw std::runtime_error(std::string("cannot write the ") + what + " '" + path +
                                "': " + std::strerror(errno));
-  }
+  };
+  std::ofstream policy_file, svg_file, svg_tree_file;
+  open_output(policy_file, opt.policy_json, "policy file");
+  open_output(svg_file, opt.svg, "picture");
+  open_output(svg_tree_file, opt.svg_tree, "picture");
 
   sabpi::Limits limits;
   if (opt.iterations) limits.iterations = *opt.iterations;
@@ -171,6 +179,28 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     policy_file.close();
     policy_written = !policy_file.fail();
   }
+  std::vector<std::string> unwritten;  // pictures that could not be written
+  if (svg_file.is_open() || svg_tree_file.is_open()) {
+    const auto& stats = result.statistics;
+    const sabpi::cli::svg::PictureInfo info{
+        opt.env + ": " + opt.algorithm + " policy, value " + number(policy.value(), 4),
+        "sabpi plan --env " + opt.env + " --algorithm " + opt.algorithm + " --seed " +
+            std::to_string(opt.seed) +
+            (opt.prior_seed ? " --prior-seed " + std::to_string(*opt.prior_seed) : std::string()) +
+            (opt.prior.empty() ? std::string() : " --prior " + opt.prior) + ": " +
+            std::to_string(stats.iterations) + " iterations, " + std::to_string(stats.nodes) +
+            " tree nodes, " + number(result.seconds, 3) + " s; policy " +
+            std::to_string(policy.size()) + " nodes, upper bound " + number(upper_bound, 4)};
+    const auto write = [&](std::ofstream& file, const std::string& path, const std::string& doc) {
+      if (!file.is_open()) return;
+      file << doc;
+      file.close();
+      if (file.fail()) unwritten.push_back(path);
+    };
+    write(svg_file, opt.svg, sabpi::cli::svg::policy_svg(solver->problem(), policy, info));
+    write(svg_tree_file, opt.svg_tree,
+          sabpi::cli::svg::policy_tree_svg(solver->problem(), policy, info));
+  }
 
   const auto& stats = result.statistics;
   if (opt.report == "json") {
@@ -208,6 +238,8 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
       j["mc_mismatches"] = mc->mismatches;
     }
     if (!opt.policy_json.empty()) j["policy_json"] = opt.policy_json;
+    if (!opt.svg.empty()) j["svg"] = opt.svg;
+    if (!opt.svg_tree.empty()) j["svg_tree"] = opt.svg_tree;
     std::cout << j.dump() << '\n';
   } else {
     const auto& p = opt.params;
@@ -230,12 +262,18 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
                 << " mismatches)\n";
     }
     if (!opt.policy_json.empty()) std::cout << "policy       " << opt.policy_json << '\n';
+    if (!opt.svg.empty()) std::cout << "picture      " << opt.svg << '\n';
+    if (!opt.svg_tree.empty()) std::cout << "tree         " << opt.svg_tree << '\n';
   }
   std::cout.flush();
 
   int status = std::cout ? sabpi::cli::exit_success : sabpi::cli::exit_failure;
   if (!policy_written) {
     std::cerr << "sabpi plan: error: could not write the policy file '" << opt.policy_json << "'\n";
+    status = sabpi::cli::exit_failure;
+  }
+  for (const std::string& path : unwritten) {
+    std::cerr << "sabpi plan: error: could not write the picture '" << path << "'\n";
     status = sabpi::cli::exit_failure;
   }
   if (mc && mc->mismatches > 0) {
@@ -331,6 +369,15 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       ->capture_default_str();
   cmd->add_option("--policy-json", opt->policy_json,
                   "write the policy to this file (docs/policy-json.md)");
+  cmd->add_option("--svg", opt->svg,
+                  "draw the workspace and the policy's trajectories, one colour per branch "
+                  "(observation outcomes), to this SVG file; 3-D problems get a top and a side "
+                  "view; at most " +
+                      std::to_string(sabpi::cli::svg::max_branches) +
+                      " branches, the most probable");
+  cmd->add_option("--svg-tree", opt->svg_tree,
+                  "draw the policy tree (beliefs, values, outcome probabilities) to this SVG "
+                  "file");
   cmd->add_flag("--quiet,-q", opt->quiet, "no progress line on stderr");
 
   return [opt] {

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// A small SVG writer for the figures of `sabpi bench plot`: panels of box plots (one box per
-/// group) and panels of lines with an optional band. No dependency beyond the standard
-/// library; the output is a self-contained SVG 1.1 document.
+/// A small SVG writer for the figures of `sabpi bench plot` (panels of box plots, one box per
+/// group, and panels of lines with an optional band) and of `sabpi plan --svg` (the shapes of
+/// policy_svg.hpp). No dependency beyond the standard library; the output is a
+/// self-contained SVG 1.1 document.
 
 #include <algorithm>
 #include <cmath>
@@ -64,10 +65,53 @@ inline const char* color(std::size_t i) {
   return palette[i % (sizeof palette / sizeof palette[0])];
 }
 
+/// How a shape is painted: SVG's fill, stroke and opacity attributes.
+struct Style {
+  std::string_view fill = "none";
+  std::string_view stroke = "none";
+  double stroke_width = 1;
+  double opacity = 1;  ///< fill-opacity
+  std::string_view dash = {};
+};
+
 /// An SVG document built element by element.
 class Canvas {
  public:
   Canvas(double width, double height) : width_(width), height_(height) {}
+
+  /// Opens a `<g>`: `id` names it (e.g. for `rsvg-convert --export-id`), `attributes` is
+  /// verbatim markup such as `clip-path="url(#c1)"`.
+  void begin_group(std::string_view id = {}, std::string_view attributes = {}) {
+    body_ << "<g";
+    if (!id.empty()) body_ << " id=\"" << escape(id) << "\"";
+    if (!attributes.empty()) body_ << " " << attributes;
+    body_ << ">\n";
+  }
+  void end_group() { body_ << "</g>\n"; }
+  /// A `<title>`, the tooltip and accessible name of the enclosing element.
+  void title(std::string_view s) { body_ << "<title>" << escape(s) << "</title>\n"; }
+  /// Verbatim markup, e.g. a `<clipPath>` built by the caller.
+  void raw(std::string_view markup) { body_ << markup; }
+
+  void rect(double x, double y, double w, double h, const Style& s) {
+    body_ << "<rect x=\"" << number(x) << "\" y=\"" << number(y) << "\" width=\""
+          << number(std::max(0.0, w)) << "\" height=\"" << number(std::max(0.0, h)) << "\""
+          << style_attrs(s) << "/>\n";
+  }
+  void circle(double cx, double cy, double r, const Style& s) {
+    body_ << "<circle cx=\"" << number(cx) << "\" cy=\"" << number(cy) << "\" r=\"" << number(r)
+          << "\"" << style_attrs(s) << "/>\n";
+  }
+  /// A `<path>` with the path data `d`.
+  void path(std::string_view d, const Style& s) {
+    body_ << "<path d=\"" << d << "\"" << style_attrs(s) << "/>\n";
+  }
+  /// An open polyline with round joins and caps.
+  void polyline(const std::vector<std::pair<double, double>>& points, const Style& s) {
+    if (points.empty()) return;
+    body_ << "<polyline points=\"" << point_list(points) << "\"" << style_attrs(s)
+          << " stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+  }
 
   void rect(double x, double y, double w, double h, std::string_view fill,
             std::string_view stroke = "none", double opacity = 1) {
@@ -101,12 +145,15 @@ class Canvas {
           << "\" fill=\"" << fill << "\" stroke=\"" << stroke << "\"" << opacity_attr(opacity)
           << "/>\n";
   }
-  /// Text at (x, y); `anchor` start, middle or end; `rotate` degrees about (x, y).
+  /// Text at (x, y); `anchor` start, middle or end; `rotate` degrees about (x, y); `fill`
+  /// empty for black.
   void text(double x, double y, std::string_view s, double size = 12,
-            std::string_view anchor = "middle", double rotate = 0, bool bold = false) {
+            std::string_view anchor = "middle", double rotate = 0, bool bold = false,
+            std::string_view fill = {}) {
     body_ << "<text x=\"" << number(x) << "\" y=\"" << number(y) << "\" font-size=\""
           << number(size) << "\" text-anchor=\"" << anchor << "\"";
     if (bold) body_ << " font-weight=\"bold\"";
+    if (!fill.empty()) body_ << " fill=\"" << fill << "\"";
     if (rotate != 0)
       body_ << " transform=\"rotate(" << number(rotate) << " " << number(x) << " " << number(y)
             << ")\"";
@@ -126,6 +173,15 @@ class Canvas {
   }
 
  private:
+  static std::string style_attrs(const Style& s) {
+    std::string out = " fill=\"" + std::string(s.fill) + "\"" + opacity_attr(s.opacity);
+    out += " stroke=\"" + std::string(s.stroke) + "\"";
+    if (s.stroke != "none") {
+      out += " stroke-width=\"" + number(s.stroke_width) + "\"";
+      if (!s.dash.empty()) out += " stroke-dasharray=\"" + std::string(s.dash) + "\"";
+    }
+    return out;
+  }
   static std::string opacity_attr(double opacity) {
     return opacity < 1 ? " fill-opacity=\"" + number(opacity) + "\"" : std::string();
   }
