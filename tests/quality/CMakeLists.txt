@@ -4,6 +4,7 @@
 #   quality.umbrella.clang   the same under clang++ 14
 #   quality.format           every tracked C++ file is in the .clang-format style
 #   quality.sanitizers       a nested ASan+UBSan build (<build>/sanitize) runs the doctest suite
+#   quality.doxygen          the API reference (the `docs` target) builds without a warning
 set(_strict -std=c++20 -Wall -Wextra -Wpedantic -Werror -fdiagnostics-color=never)
 set(_includes "-I${PROJECT_SOURCE_DIR}/include")
 get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
@@ -77,3 +78,15 @@ add_test(NAME quality.readme_sample
          COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P
                  "${PROJECT_SOURCE_DIR}/cmake/CheckReadmeSample.cmake")
 set_tests_properties(quality.readme_sample PROPERTIES LABELS quality)
+
+# --- the API reference --------------------------------------------------------------------------
+# Doxygen with the `docs` target's configuration (cmake/SabpiDocs.cmake), which fails on any
+# warning; the regex catches a warning even if that setting were lost.
+if(SABPI_DOXYFILE)
+  add_test(NAME quality.doxygen COMMAND "${DOXYGEN_EXECUTABLE}" "${SABPI_DOXYFILE}"
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(quality.doxygen PROPERTIES LABELS "quality;docs"
+                                                  FAIL_REGULAR_EXPRESSION "warning:|error:")
+else()
+  _sabpi_missing_tool_test(quality.doxygen doxygen)
+endif()

@@ -168,10 +168,10 @@ inline Region fire_detection_close_region(const Eigen::Vector2d& site) {
 ///
 /// The 12-state `Quadcopter` (RK4) flies in [0, 10] x [0, 8] x [0, 4] m from a hover at
 /// (5, 1, 1.5). Hidden state e: bit i set iff site i burns (`independent_booleans`, variable
-/// "fire<i>"). Labeled regions, in this order: exit A (`a`, plus `fire` iff e != 0), exit B
+/// `"fire<i>"`). Labeled regions, in this order: exit A (`a`, plus `fire` iff e != 0), exit B
 /// (`b`, plus `fire` iff e != 0), then, only when `hard_trees` is false, one `obs` cylinder
-/// per tree. Observation regions, in this order per site i: "above<i>" (`boolean_sensor`
-/// of fire<i>, `above_accuracy`), then "close<i>" (`close_accuracy`). Hard trees make their
+/// per tree. Observation regions, in this order per site i: `"above<i>"` (`boolean_sensor`
+/// of `fire<i>`, `above_accuracy`), then `"close<i>"` (`close_accuracy`). Hard trees make their
 /// states invalid.
 template <Automaton A>
 Problem<FireDetectionDynamics, FireDetectionModel<A>> fire_detection(
