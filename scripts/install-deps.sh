@@ -10,6 +10,7 @@ packages=(
   libbenchmark-dev                    # benchmarks
   libcli11-dev nlohmann-json3-dev     # the sabpi command-line tool
   librsvg2-bin                        # tests: renders the tool's SVG pictures to PNG
+  zlib1g-dev                          # tests: decodes those PNGs (tests/render)
   valgrind                            # tests: the CLI under memcheck
   doxygen                             # the API reference (docs target)
 )

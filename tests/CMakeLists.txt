@@ -57,6 +57,21 @@ foreach(_dir IN LISTS _children)
   set_property(TARGET ${_target} APPEND PROPERTY LINK_DEPENDS "${_DOCTEST_DISCOVER_TESTS_SCRIPT}")
 endforeach()
 
+# tests/render renders the tool's SVG pictures with rsvg-convert and decodes the PNGs with zlib.
+# Either one missing fails those tests with a message to run scripts/install-deps.sh.
+if(TARGET test_render)
+  find_program(SABPI_RSVG_CONVERT rsvg-convert DOC "rsvg-convert (librsvg2-bin), for tests/render")
+  if(NOT SABPI_RSVG_CONVERT)
+    set(SABPI_RSVG_CONVERT "")
+  endif()
+  find_package(ZLIB)
+  if(ZLIB_FOUND)
+    target_link_libraries(test_render PRIVATE ZLIB::ZLIB)
+  endif()
+  target_compile_definitions(test_render PRIVATE "SABPI_RSVG_CONVERT=\"${SABPI_RSVG_CONVERT}\""
+                                                 "SABPI_HAVE_ZLIB=$<BOOL:${ZLIB_FOUND}>")
+endif()
+
 if(SABPI_COMPILE_TESTS)
   # Compile-only checks: a failing static_assert fails the build itself.
   file(GLOB _static_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp")

@@ -51,6 +51,8 @@ inline constexpr const char* observation_fill = "#ffe14d";
 inline constexpr const char* observation_stroke = "#b09000";
 /// The start marker.
 inline constexpr const char* start_color = "#1f4fd0";
+/// The workspace panels' background.
+inline constexpr const char* panel_background = "#fbfcf8";
 
 /// Labelled region i's fill (translucent); index i wraps around.
 inline const char* region_color(std::size_t i) {
@@ -579,7 +581,7 @@ std::string policy_svg(const Problem<D, M>& problem,
     const Frame& f = view.frame;
     detail::Labels labels;
     c.begin_group(vi == 0 ? "workspace-top" : "workspace-side");
-    c.rect(f.left, f.top, f.width, f.height, Style{.fill = "#fbfcf8"});
+    c.rect(f.left, f.top, f.width, f.height, Style{.fill = panel_background});
     detail::draw_workspace_axes(c, view);
 
     // Labelled regions, then observation regions over them.
