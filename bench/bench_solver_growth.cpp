@@ -13,6 +13,8 @@
 //                 of 1e3, 1e4, 1e5, 1e6 nodes (from the first iteration at >= N nodes, for at
 //                 least 3 iterations and until 1.1 N nodes), then the nearest-neighbour sweep
 //                 over the tree's states (SpatialIndex vs linear scan, 1e3 .. 1e6 points).
+//                 At the end of each window, the cost of one UCB-ST selection on the tree
+//                 (subtree nodes, actions walked by UcbSt::choose, CPU time of the walk).
 //   --part all    both (default).
 //
 // The nearest-neighbour sweep pools every node of the tree (all beliefs) into one index; the
@@ -49,6 +51,44 @@ nlohmann::ordered_json action_fan_out(const Solver& solver) {
   for (sabpi::ActionId a = 0; a < tree.num_actions(); ++a) ++count[tree.action(a).parent];
   return {{"root_actions", count[0]},
           {"max_actions_per_node", *std::max_element(count.begin(), count.end())}};
+}
+
+/// The work of one UCB-ST selection on the current tree, without changing its counts: the
+/// subtree `UcbSt::select` would pick now (same `choose`, visits not incremented), the number
+/// of nodes in it, the actions `choose` walks over, and the CPU time of the walk (median of 5;
+/// warm caches, so a lower bound of the in-solver cost, where expansions evict the tree).
+template <class Solver>
+nlohmann::ordered_json selection_cost(const Solver& solver) {
+  const auto& tree = solver.tree();
+  const double c = solver.params().c;
+  std::vector<sabpi::NodeId> stack;
+  std::size_t nodes = 0, walked = 0;
+  const auto walk = [&](bool count) {
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+      const sabpi::NodeId n = stack.back();
+      stack.pop_back();
+      if (count) {
+        ++nodes;
+        for (auto a = tree.node(n).first_action; a != sabpi::no_id; a = tree.action(a).next_sibling)
+          ++walked;
+      }
+      const sabpi::ActionId a = sabpi::UcbSt::choose(tree, n, c);
+      if (a == sabpi::no_id) continue;
+      const auto [first, last] = tree.children(a);
+      for (sabpi::NodeId child = last; child-- > first;) stack.push_back(child);
+    }
+  };
+  walk(true);
+  std::vector<double> times;
+  for (int rep = 0; rep < 5; ++rep) {
+    const double t0 = cpu_seconds();
+    walk(false);
+    times.push_back(cpu_seconds() - t0);
+  }
+  return {{"subtree_nodes", nodes},
+          {"actions_walked", walked},
+          {"selection_us", 1e6 * sabpi::bench::median(times)}};
 }
 
 template <class Solver>
@@ -149,7 +189,8 @@ void rock_part(std::size_t max_nodes, std::uint64_t seed, std::size_t queries) {
                         {"expansions", s.expansions - win.start_expansions},
                         {"expansions_per_cpu_s", de / (c - win.start_cpu)},
                         {"expansions_per_wall_s", de / (w - win.start_wall)},
-                        {"cpu_s_to_reach", win.start_cpu - c_begin}});
+                        {"cpu_s_to_reach", win.start_cpu - c_begin},
+                        {"selection", selection_cost(solver)}});
       }
       pending = pending || !win.done;
     }
