@@ -151,6 +151,10 @@ nlohmann::ordered_json measure(const std::string& env, Make make, std::uint64_t 
       {"expansions", s.expansions},
       {"nodes", s.nodes},
       {"integration_steps", s.integration_steps},
+      {"skipped", s.skipped},
+      {"zero_length", s.zero_length},
+      {"truncated", s.truncated},
+      {"non_finite", s.non_finite},
       {"chains", log.chains.size()},
       {"steps_per_expansion", static_cast<double>(s.integration_steps) /
                                   static_cast<double>(std::max<std::uint64_t>(1, s.expansions))},
