@@ -2,7 +2,7 @@
 # The performance benchmarks of issue #7 (docs/performance.md), each run N times, then the
 # median and the spread (min..max, and (max - min) / median) of every headline number.
 #
-#   bash scripts/run_perf.sh                 # N = 3, everything (about 25 min on a quiet core)
+#   bash scripts/run_perf.sh                 # N = 3, everything (about 8 min on a quiet machine)
 #   bash scripts/run_perf.sh -n 5 overhead growth-fire
 #   bash scripts/run_perf.sh --build -n 1    # build the targets first (Release, build/)
 #   bash scripts/run_perf.sh --summarize /tmp/perf-results/<date>   # re-print a past run
