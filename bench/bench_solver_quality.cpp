@@ -94,7 +94,8 @@ void measure(const std::string& env, Make make, double known_bound, int seeds, d
          {"min", *lo},
          {"max", *hi},
          {"median_ratio_to_bound", bound > 0 ? sabpi::bench::median(values[k]) / bound : 0.0},
-         {"median_cpu_s", sabpi::bench::median(cpus[k])}});
+         {"median_cpu_s", sabpi::bench::median(cpus[k])},
+         {"median_wall_s", sabpi::bench::median(walls[k])}});
   }
   std::cout << nlohmann::ordered_json{{"bench", "solver_quality"},
                                       {"env", env},
