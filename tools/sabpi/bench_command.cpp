@@ -32,18 +32,19 @@
 #include <sabpi/random/rng.hpp>
 #include <sabpi/solver/sabpi.hpp>
 
+#include "bench_files.hpp"
 #include "command_registry.hpp"
 #include "environments.hpp"
-#include "svg_plot.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using sabpi::cli::UsageError;
+using namespace sabpi::cli::bench;  // the CSV and option parsing, shared with tests/fuzz
 
-constexpr std::string_view runs_header =
-    "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,seconds";
-constexpr std::string_view trace_header = "env,algorithm,trial,seconds,value";
+KnownNames known_names() {
+  return {sabpi::cli::environment_names(), sabpi::cli::algorithm_names()};
+}
 
 struct BenchOptions {
   std::string envs = "all";
@@ -85,20 +86,6 @@ std::string fixed(double x, int decimals) {
   return buf;
 }
 
-std::optional<std::uint64_t> parse_uint(std::string_view s) {
-  std::uint64_t v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
-std::optional<double> parse_double(std::string_view s) {
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
 // An integer option's check, as `plan`'s: decimal digits only, at least `min`.
 CLI::Validator at_least(std::uint64_t min) {
   return CLI::Validator(
@@ -134,51 +121,6 @@ std::uint64_t prior_seed_of(std::uint64_t base, std::uint64_t trial) {
 }
 std::uint64_t planner_seed_of(std::uint64_t base, std::uint64_t trial) {
   return derived_seed(base, trial, planner_stream);
-}
-
-// Position of `name` in `names` (the canonical order), or names.size() if absent.
-std::size_t rank_of(const std::vector<std::string>& names, std::string_view name) {
-  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-}
-
-// A comma-separated list of names, or "all": the selected names in canonical order.
-std::vector<std::string> select(const std::string& list, const std::vector<std::string>& known,
-                                const std::string& option) {
-  if (list == "all") return known;
-  std::set<std::size_t> chosen;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t end = std::min(list.find(',', begin), list.size());
-    const std::string name = list.substr(begin, end - begin);
-    const std::size_t rank = rank_of(known, name);
-    if (rank == known.size()) {
-      std::string all;
-      for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;
-      throw UsageError(option + ": unknown name '" + name + "' (known: " + all + ", or all)");
-    }
-    chosen.insert(rank);
-    if (end == list.size()) break;
-    begin = end + 1;
-  }
-  std::vector<std::string> out;
-  for (std::size_t r : chosen) out.push_back(known[r]);
-  return out;
-}
-
-struct Shard {
-  std::uint64_t index = 1;  // 1-based
-  std::uint64_t count = 1;
-};
-
-// "i/n" with 1 <= i <= n, else an error message.
-std::string shard_error(const std::string& s, Shard* out = nullptr) {
-  const std::size_t slash = s.find('/');
-  const auto i = slash == std::string::npos ? std::nullopt : parse_uint(s.substr(0, slash));
-  const auto n = slash == std::string::npos ? std::nullopt : parse_uint(s.substr(slash + 1));
-  if (!i || !n || *n == 0 || *i == 0 || *i > *n)
-    return "must be i/n with 1 <= i <= n (e.g. 3/8), got " + s;
-  if (out != nullptr) *out = {*i, *n};
-  return {};
 }
 
 struct GridRun {
@@ -403,154 +345,24 @@ int run_grid(const BenchOptions& opt) {
   return sabpi::cli::exit_success;
 }
 
-// ---------------------------------------------------------------------------------------------
-// CSV files: reading, merging
-
-struct CsvFile {
-  std::string path;
-  std::string header;
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-  std::vector<std::string> lines;  // the rows as read
-
-  std::size_t column(std::string_view name) const {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it == columns.end())
-      throw UsageError("'" + path + "' has no column '" + std::string(name) + "'");
-    return static_cast<std::size_t>(it - columns.begin());
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t end = std::min(line.find(',', begin), line.size());
-    fields.push_back(line.substr(begin, end - begin));
-    if (end == line.size()) return fields;
-    begin = end + 1;
-  }
-}
-
-CsvFile read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read '" + path + "': " + std::strerror(errno));
-  CsvFile f;
-  f.path = path;
-  std::string line;
-  if (!std::getline(in, line)) throw UsageError("'" + path + "' is empty (no header)");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  f.header = line;
-  f.columns = split(line);
-  for (std::size_t n = 2; std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    auto fields = split(line);
-    if (fields.size() != f.columns.size())
-      throw UsageError("'" + path + "' line " + std::to_string(n) + ": " +
-                       std::to_string(fields.size()) + " fields, the header has " +
-                       std::to_string(f.columns.size()));
-    f.rows.push_back(std::move(fields));
-    f.lines.push_back(line);
-  }
-  return f;
-}
-
-// The sort key of a row: (trial, env, algorithm) in grid order; unknown names after the
-// known ones, by name.
-struct RowKey {
-  std::uint64_t trial;
-  std::size_t env_rank;
-  std::string env;
-  std::size_t algorithm_rank;
-  std::string algorithm;
-  auto tie() const { return std::tie(trial, env_rank, env, algorithm_rank, algorithm); }
-  bool operator<(const RowKey& o) const { return tie() < o.tie(); }
-  bool operator==(const RowKey& o) const { return tie() == o.tie(); }
-  std::string str() const { return env + " " + algorithm + " trial " + std::to_string(trial); }
-};
-
-RowKey key_of(const CsvFile& f, const std::vector<std::string>& row, std::size_t line) {
-  static const auto envs = sabpi::cli::environment_names();
-  static const auto algorithms = sabpi::cli::algorithm_names();
-  const std::string& env = row[f.column("env")];
-  const std::string& algorithm = row[f.column("algorithm")];
-  const auto trial = parse_uint(row[f.column("trial")]);
-  if (!trial)
-    throw UsageError("'" + f.path + "' row " + std::to_string(line + 1) + ": bad trial '" +
-                     row[f.column("trial")] + "'");
-  return {*trial, rank_of(envs, env), env, rank_of(algorithms, algorithm), algorithm};
-}
-
 int run_merge(const MergeOptions& opt) {
   if (opt.files.size() < 2) throw UsageError("usage: sabpi bench merge OUT.csv IN.csv...");
   const std::string& out_path = opt.files.front();
   std::vector<CsvFile> inputs;
   for (std::size_t i = 1; i < opt.files.size(); ++i) inputs.push_back(read_csv(opt.files[i]));
-  const std::string& header = inputs.front().header;
-  if (header != runs_header && header != trace_header)
-    throw UsageError("'" + inputs.front().path + "' is neither a bench CSV nor a trace CSV");
-  const bool is_trace = header == trace_header;
-
-  struct Row {
-    RowKey key;
-    std::size_t input;
-    std::size_t order;
-    const std::string* line;
-  };
-  std::vector<Row> rows;
-  std::map<RowKey, std::size_t> owner;  // key -> input file that has it
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const CsvFile& f = inputs[i];
-    if (f.header != header)
-      throw UsageError("'" + f.path + "' has another header than '" + inputs.front().path + "'");
-    for (std::size_t r = 0; r < f.rows.size(); ++r) {
-      RowKey key = key_of(f, f.rows[r], r);
-      const auto [it, fresh] = owner.try_emplace(key, i);
-      // A run's row appears once; a trace has many rows per run, all from one file.
-      if (!fresh && (!is_trace || it->second != i))
-        throw UsageError("duplicate run " + key.str() + " in '" + inputs[it->second].path +
-                         "' and '" + f.path + "'");
-      rows.push_back({std::move(key), i, rows.size(), &f.lines[r]});
-    }
-  }
-  std::stable_sort(rows.begin(), rows.end(),
-                   [](const Row& a, const Row& b) { return a.key < b.key; });
+  const Merged merged = merge_csv(inputs, known_names());
   std::ofstream out = open_output(out_path);
-  out << header << '\n';
-  for (const Row& r : rows) out << *r.line << '\n';
+  out << merged.header << '\n';
+  for (const std::string* line : merged.lines) out << *line << '\n';
   out.close();
   if (!out) throw std::runtime_error("could not write '" + out_path + "'");
-  std::cout << "merged " << rows.size() << (is_trace ? " trace rows" : " runs") << " from "
-            << inputs.size() << " files into " << out_path << '\n';
+  std::cout << "merged " << merged.lines.size() << (merged.is_trace ? " trace rows" : " runs")
+            << " from " << inputs.size() << " files into " << out_path << '\n';
   return sabpi::cli::exit_success;
 }
 
 // ---------------------------------------------------------------------------------------------
-// Plots
-
-double number_at(const CsvFile& f, const std::vector<std::string>& row, std::size_t column,
-                 std::size_t line) {
-  const auto v = parse_double(row[column]);
-  if (!v)
-    throw UsageError("'" + f.path + "' row " + std::to_string(line + 1) + ": bad number '" +
-                     row[column] + "' in column " + f.columns[column]);
-  return *v;
-}
-
-// Names in grid order (known first, in canonical order; then the others by name).
-std::vector<std::string> ordered(const std::set<std::string>& names,
-                                 const std::vector<std::string>& known) {
-  std::vector<std::string> out(names.begin(), names.end());
-  std::stable_sort(out.begin(), out.end(), [&](const std::string& a, const std::string& b) {
-    return rank_of(known, a) < rank_of(known, b);
-  });
-  return out;
-}
-
-std::string algorithm_color(const std::string& algorithm) {
-  return sabpi::cli::svg::color(rank_of(sabpi::cli::algorithm_names(), algorithm));
-}
+// Plots (the figures themselves: bench_files.hpp)
 
 void write_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::out | std::ios::trunc);
@@ -558,108 +370,6 @@ void write_file(const fs::path& path, const std::string& text) {
   out.close();
   if (!out) throw std::runtime_error("could not write '" + path.string() + "'");
   std::cout << "wrote " << path.string() << '\n';
-}
-
-// values.svg and ratio.svg from the runs CSV.
-void plot_runs(const CsvFile& f, const fs::path& dir) {
-  const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm"),
-                    value_c = f.column("value"), bound_c = f.column("upper_bound");
-  std::set<std::string> env_set, alg_set;
-  for (const auto& row : f.rows) {
-    env_set.insert(row[env_c]);
-    alg_set.insert(row[alg_c]);
-  }
-  const auto envs = ordered(env_set, sabpi::cli::environment_names());
-  const auto algorithms = ordered(alg_set, sabpi::cli::algorithm_names());
-  std::map<std::pair<std::string, std::string>, std::vector<double>> values, ratios;
-  bool any_bound = false;
-  double max_ratio = 1;
-  for (std::size_t r = 0; r < f.rows.size(); ++r) {
-    const auto& row = f.rows[r];
-    const double v = number_at(f, row, value_c, r);
-    values[{row[env_c], row[alg_c]}].push_back(v);
-    if (row[bound_c].empty()) continue;
-    const double b = number_at(f, row, bound_c, r);
-    any_bound = true;
-    if (b > 0) {
-      ratios[{row[env_c], row[alg_c]}].push_back(v / b);
-      max_ratio = std::max(max_ratio, v / b);
-    }
-  }
-  const auto panels = [&](auto& by_cell) {
-    std::vector<sabpi::cli::svg::BoxPanel> out;
-    for (const auto& e : envs) {
-      sabpi::cli::svg::BoxPanel p{e, {}};
-      for (const auto& a : algorithms) p.groups.push_back({a, algorithm_color(a), by_cell[{e, a}]});
-      out.push_back(std::move(p));
-    }
-    return out;
-  };
-  write_file(dir / "values.svg",
-             sabpi::cli::svg::box_figure("Success probability of the returned policy",
-                                         panels(values), "exact success probability", 0, 1));
-  if (any_bound) {
-    write_file(dir / "ratio.svg", sabpi::cli::svg::box_figure("Value over the oracle upper bound",
-                                                              panels(ratios), "value / upper bound",
-                                                              0, std::ceil(max_ratio * 10) / 10));
-  } else {
-    std::cout << "no ratio.svg: the upper_bound column is empty\n";
-  }
-}
-
-// anytime.svg from the trace CSV: per (env, algorithm) the median over runs of the best value
-// so far, with the interquartile band, against time.
-void plot_trace(const CsvFile& f, const fs::path& dir) {
-  const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm"),
-                    trial_c = f.column("trial"), s_c = f.column("seconds"),
-                    value_c = f.column("value");
-  using Curve = std::vector<std::pair<double, double>>;
-  std::map<std::pair<std::string, std::string>, std::map<std::string, Curve>> curves;
-  std::set<std::string> env_set, alg_set;
-  for (std::size_t r = 0; r < f.rows.size(); ++r) {
-    const auto& row = f.rows[r];
-    env_set.insert(row[env_c]);
-    alg_set.insert(row[alg_c]);
-    curves[{row[env_c], row[alg_c]}][row[trial_c]].emplace_back(number_at(f, row, s_c, r),
-                                                                number_at(f, row, value_c, r));
-  }
-  const auto envs = ordered(env_set, sabpi::cli::environment_names());
-  const auto algorithms = ordered(alg_set, sabpi::cli::algorithm_names());
-  std::vector<sabpi::cli::svg::LinePanel> panels;
-  for (const auto& e : envs) {
-    double end = 0;
-    for (const auto& a : algorithms)
-      for (const auto& [trial, curve] : curves[{e, a}])
-        for (const auto& pt : curve) end = std::max(end, pt.first);
-    if (!(end > 0)) end = 1e-3;
-    constexpr int samples = 200;
-    sabpi::cli::svg::LinePanel panel{e, {}};
-    for (const auto& a : algorithms) {
-      auto& runs = curves[{e, a}];
-      if (runs.empty()) continue;
-      for (auto& [trial, curve] : runs) std::stable_sort(curve.begin(), curve.end());
-      sabpi::cli::svg::Series s{a, algorithm_color(a), {}, {}, {}};
-      for (int k = 0; k <= samples; ++k) {
-        const double t = end * k / samples;
-        std::vector<double> at;  // each run's best value by time t (its last value after it ends)
-        for (const auto& [trial, curve] : runs) {
-          double v = curve.front().second;
-          for (const auto& [s_, v_] : curve)
-            if (s_ <= t) v = std::max(v, v_);
-          at.push_back(v);
-        }
-        std::sort(at.begin(), at.end());
-        s.points.emplace_back(t, sabpi::cli::svg::quantile(at, 0.5));
-        s.band_low.emplace_back(t, sabpi::cli::svg::quantile(at, 0.25));
-        s.band_high.emplace_back(t, sabpi::cli::svg::quantile(at, 0.75));
-      }
-      panel.series.push_back(std::move(s));
-    }
-    panels.push_back(std::move(panel));
-  }
-  write_file(dir / "anytime.svg",
-             sabpi::cli::svg::line_figure("Anytime value: median over trials (band: quartiles)",
-                                          panels, "seconds", "success probability", 0, 1));
 }
 
 int run_plot(const PlotOptions& opt) {
@@ -674,9 +384,13 @@ int run_plot(const PlotOptions& opt) {
   std::error_code ec;
   fs::create_directories(opt.out, ec);
   if (ec) throw std::runtime_error("cannot create '" + opt.out + "': " + ec.message());
-  plot_runs(runs, opt.out);
+  const EmitFigure emit = [&](const std::string& name, const std::string& svg) {
+    write_file(fs::path(opt.out) / name, svg);
+  };
+  if (!plot_runs(runs, known_names(), emit))
+    std::cout << "no ratio.svg: the upper_bound column is empty\n";
   if (trace)
-    plot_trace(*trace, opt.out);
+    plot_trace(*trace, known_names(), emit);
   else
     std::cout << "no anytime.svg: no --trace given\n";
   return sabpi::cli::exit_success;
