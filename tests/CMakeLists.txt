@@ -4,6 +4,7 @@
 #   tests/static/*.cpp               -> compile-only checks (static_assert), part of the build
 #   tests/compile_fail/*.cpp         -> must not compile; first line `// expect-error: <regex>`
 #   tests/quality/, tests/package/   -> the quality gates and the consumer projects
+#   tests/fuzz/, tests/memcheck/     -> libFuzzer targets, the tool under Valgrind (quality gates)
 find_package(doctest 2.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -22,7 +23,7 @@ if(NOT SABPI_MONA_EXECUTABLE)
   set(SABPI_MONA_EXECUTABLE "")
 endif()
 
-set(_special_folders package quality compile_fail static)
+set(_special_folders package quality compile_fail static fuzz memcheck)
 file(GLOB _children LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(_dir IN LISTS _children)
   if(NOT IS_DIRECTORY "${_dir}")
@@ -86,4 +87,8 @@ endif()
 if(SABPI_QUALITY_TESTS)
   add_subdirectory(quality)
   add_subdirectory(package)
+  add_subdirectory(fuzz)
+  if(SABPI_BUILD_TOOLS)
+    add_subdirectory(memcheck)
+  endif()
 endif()

@@ -1,0 +1,61 @@
+// libFuzzer target: formula -> DFA, checked against LTLf's semantics evaluated directly.
+//
+// Input: a formula (standard syntax) up to the first newline, then trace bytes. Formulas the
+// parser rejects, with more than 24 nodes or 6 atoms, are skipped (the size cap keeps every
+// execution in milliseconds); the translation may stop at `max_states` (length_error). For
+// the translated DFA: every successor is a state, and on the trace spelled by the remaining
+// bytes (and on each of its prefixes) the DFA accepts iff the formula holds.
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include <ltlf/reference.hpp>
+#include <sabpi/ltlf/ltlf.hpp>
+
+namespace {
+
+void check(bool ok) {
+  if (!ok) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  const std::size_t newline = std::min(input.find('\n'), input.size());
+  sabpi::ltlf::Formula f;
+  try {
+    f = sabpi::ltlf::parse(input.substr(0, newline));
+  } catch (const sabpi::ltlf::ParseError&) {
+    return -1;  // not a formula: keep it out of the corpus
+  }
+  const std::vector<std::string> atoms = sabpi::ltlf::atoms(f);
+  if (f.size() > 24 || atoms.size() > 6) return -1;
+  std::optional<sabpi::ExplicitDfa> dfa;
+  try {
+    dfa.emplace(sabpi::ltlf::to_dfa(f, {.max_states = 20'000}));
+  } catch (const std::length_error&) {
+    return 0;
+  }
+  const std::size_t n = dfa->num_states();
+  check(n > 0 && dfa->initial() < n);
+  const std::uint32_t letters = std::uint32_t{1} << atoms.size();
+  for (sabpi::AutomatonState q = 0; q < n; ++q)
+    for (std::uint32_t l = 0; l < letters; ++l) check(dfa->next_uncached(q, l) < n);
+
+  std::vector<std::uint32_t> trace;
+  sabpi::AutomatonState q = dfa->initial();
+  for (std::size_t i = newline + 1; i < size && trace.size() < 12; ++i) {
+    const std::uint32_t letter = data[i] & (letters - 1);
+    trace.push_back(letter);
+    q = dfa->next(q, letter);
+    check(dfa->next_uncached(q, letter) == dfa->next(q, letter));
+    check(dfa->is_accepting(q) == sabpi_test::holds(f, trace, 0, atoms));
+  }
+  return 0;
+}
