@@ -50,7 +50,7 @@ endif()
 # Any sanitizer report is fatal; leaks count too.
 set(ENV{ASAN_OPTIONS} "detect_leaks=1:allocator_may_return_null=1")
 set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1")
-set(_run_flags -rss_limit_mb=2048 -timeout=10 -print_final_stats=1)
+set(_run_flags -rss_limit_mb=2048 -timeout=25 -print_final_stats=1)
 
 if(DEFINED REGRESSIONS AND IS_DIRECTORY "${REGRESSIONS}")
   file(GLOB _regressions "${REGRESSIONS}/*")

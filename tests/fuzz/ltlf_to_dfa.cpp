@@ -1,8 +1,10 @@
 // libFuzzer target: formula -> DFA, checked against LTLf's semantics evaluated directly.
 //
 // Input: a formula (standard syntax) up to the first newline, then trace bytes. Formulas the
-// parser rejects, with more than 24 nodes or 6 atoms, are skipped (the size cap keeps every
-// execution in milliseconds); the translation may stop at `max_states` (length_error). For
+// parser rejects, with more than 24 nodes or 6 atoms, are skipped, and the translation stops
+// at 4096 explored states (length_error): 24 nodes can still ask for thousands of states, and
+// regressions/ltlf_to_dfa/slow_minimisation_5169_states took 13 s under ASan on a loaded
+// machine with a cap of 20000 (0.55 s in a Release build of `sabpi ltlf`). For
 // the translated DFA: every successor is a state, and on the trace spelled by the remaining
 // bytes (and on each of its prefixes) the DFA accepts iff the formula holds.
 #include <algorithm>
@@ -38,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (f.size() > 24 || atoms.size() > 6) return -1;
   std::optional<sabpi::ExplicitDfa> dfa;
   try {
-    dfa.emplace(sabpi::ltlf::to_dfa(f, {.max_states = 20'000}));
+    dfa.emplace(sabpi::ltlf::to_dfa(f, {.max_states = 4096}));
   } catch (const std::length_error&) {
     return 0;
   }
