@@ -72,7 +72,7 @@ class BruteForceIndex {
   [[nodiscard]] Neighbor nearest_neighbor_if(const P& q, Filter&& accept) const {
     Neighbor best;
     for (const auto& e : entries_) {
-      const double d = metric_.distance(q, static_cast<P>(e.point));
+      const double d = metric_.distance(q, e.point);
       if (detail::better(d, e.id, best) && accept(e.id)) best = {e.id, d};
     }
     return best;

@@ -5,8 +5,6 @@
 #include <cstdint>
 #include <limits>
 
-#include "sabpi/core/packed.hpp"
-
 namespace sabpi {
 
 /// The id a query returns when no point qualifies (empty index, or a filter rejecting all).
@@ -27,11 +25,13 @@ struct Neighbor {
 
 namespace detail {
 
-/// A stored point with its id, kept contiguously so that a leaf scan streams through memory;
-/// the point `Packed` (no alignment padding: 40 bytes, not 48, for a 4-D state).
+/// A stored point with its id, kept contiguously so that a leaf scan streams through memory.
+/// The point keeps its own type (aligned, for Eigen's vectorisable sizes): the metric takes a
+/// `const P&`, and a packed copy would be converted on every distance, which measured 2x
+/// slower on Fire Detection's 12-D states (docs/performance.md).
 template <class P>
 struct SpatialEntry {
-  Packed<P> point;
+  P point;
   std::uint32_t id;
 };
 

@@ -191,8 +191,8 @@ class SpatialIndex {
  private:
   using Entry = detail::SpatialEntry<P>;
   struct Box {
-    Packed<P> lo;
-    Packed<P> hi;
+    P lo;
+    P hi;
   };
   /// A node of a static k-d tree: it covers `entries[begin, end)`, and `box` is the tight box
   /// of those points. An inner node's left child is the next node (pre-order), its right child
@@ -388,7 +388,7 @@ class SpatialIndex {
       if (!(box.hi[k] > box.lo[k])) continue;
       P mid = box.lo;
       mid[k] = 0.5 * (box.lo[k] + box.hi[k]);
-      const double w = metric_.box_distance_bound(static_cast<P>(box.lo), mid, mid);
+      const double w = metric_.box_distance_bound(box.lo, mid, mid);
       if (w > 0.0 && w > widest) {
         widest = w;
         axis = k;
@@ -398,14 +398,14 @@ class SpatialIndex {
   }
 
   double bound(const P& q, const Box& box) const {
-    return metric_.box_distance_bound(q, static_cast<P>(box.lo), static_cast<P>(box.hi));
+    return metric_.box_distance_bound(q, box.lo, box.hi);
   }
 
   template <class Filter>
   void scan(const Entry* first, const Entry* last, const P& q, Neighbor& best,
             Filter& accept) const {
     for (; first != last; ++first) {
-      const double d = metric_.distance(q, static_cast<P>(first->point));
+      const double d = metric_.distance(q, first->point);
       if (detail::better(d, first->id, best) && accept(first->id)) best = {first->id, d};
     }
   }
