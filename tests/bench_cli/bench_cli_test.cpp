@@ -344,5 +344,33 @@ TEST_SUITE("bench_cli") {
     CHECK(!fs::exists(bare / "ratio.svg"));
     CHECK(!fs::exists(bare / "anytime.svg"));
     CHECK(run("bench plot --csv " + q(trace) + " --out " + q(bare) + " 2>/dev/null").status == 2);
+
+    // A value that parses but cannot be placed (nan, inf) is refused with its row.
+    std::string rows = slurp(bare_csv);
+    const auto header_end = rows.find('\n') + 1;
+    std::string header = rows.substr(0, header_end), row = rows.substr(header_end);
+    const auto columns = [](const std::string& line) {
+      std::vector<std::string> out;
+      std::size_t at = 0;
+      for (std::size_t comma; (comma = line.find(',', at)) != std::string::npos; at = comma + 1)
+        out.push_back(line.substr(at, comma - at));
+      out.push_back(line.substr(at, line.find('\n', at) - at));
+      return out;
+    };
+    const auto names = columns(header), values = columns(row);
+    const auto value_at = std::find(names.begin(), names.end(), "value") - names.begin();
+    REQUIRE(value_at < static_cast<std::ptrdiff_t>(values.size()));
+    for (const char* bad : {"nan", "inf"}) {
+      CAPTURE(bad);
+      std::string line;
+      for (std::size_t i = 0; i < values.size(); ++i)
+        line += (i ? "," : "") + (static_cast<std::ptrdiff_t>(i) == value_at ? bad : values[i]);
+      const fs::path bad_csv = scratch(std::string("plot_") + bad + ".csv");
+      std::ofstream(bad_csv) << header << line << '\n';
+      const Run r = run("bench plot --csv " + q(bad_csv) + " --out " + q(bare) + " 2>&1");
+      CHECK(r.status == 2);
+      CHECK(r.out.find("bad number '" + std::string(bad) + "' in column value") !=
+            std::string::npos);
+    }
   }
 }

@@ -227,7 +227,8 @@ inline Merged merge_csv(const std::vector<CsvFile>& inputs, const KnownNames& kn
 inline double number_at(const CsvFile& f, const std::vector<std::string>& row, std::size_t column,
                         std::size_t line) {
   const auto v = parse_double(row[column]);
-  if (!v)
+  // nan and inf parse, but a figure cannot place them: reject them here, with the row.
+  if (!v || !std::isfinite(*v))
     throw UsageError("'" + f.path + "' row " + std::to_string(line + 1) + ": bad number '" +
                      row[column] + "' in column " + f.columns[column]);
   return *v;
