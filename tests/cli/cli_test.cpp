@@ -1,4 +1,4 @@
-// The `sabpi plan` command on the real binary: its JSON report, the Monte-Carlo check of the
+// The `sabpi plan` and `sabpi ltlf` commands on the real binary: its JSON report, the Monte-Carlo check of the
 // reported value, usage errors (status 2), the policy file and --help.
 //
 // Where the binary is: tests/CMakeLists.txt puts test_<component> in <build>/tests/ and the tool
@@ -219,6 +219,24 @@ TEST_SUITE("cli") {
     INFO("output: ", r.out);
     CHECK(r.status == 1);
     CHECK(r.out.find("/nonexistent-dir/p.json") != std::string::npos);
+  }
+
+  TEST_CASE("ltlf: the table, a caret error (status 2), and the state cap (status 1)") {
+    if (!have_cli()) return;
+    const Run table = run("ltlf '(!door U correctkey) & F door'");
+    CHECK(table.status == 0);
+    CHECK(table.out.find("states: 4") != std::string::npos);
+    const Run bad = run("ltlf 'a U' 2>&1");
+    CHECK(bad.status == 2);
+    CHECK(bad.out.find("column") != std::string::npos);
+    // F (a & X^12 b) needs thousands of explored states: a cap of 50 stops it with advice.
+    std::string nexts;
+    for (int i = 0; i < 12; ++i) nexts += "X ";
+    const Run capped = run("ltlf --max-states 50 'F (a & " + nexts + "b)' 2>&1");
+    CHECK(capped.status == 1);
+    CHECK(capped.out.find("more than 50 states explored") != std::string::npos);
+    CHECK(capped.out.find("--max-states") != std::string::npos);
+    CHECK(run("ltlf --max-states 0 a 2>/dev/null").status == 2);
   }
 
   TEST_CASE("plan --help exits 0") {

@@ -99,6 +99,9 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
     std::string formula;
     std::string format = "table";
     std::string syntax = "standard";
+    // About 2 KB per explored state: 100k states stay well under a gigabyte (the library's own
+    // default, 2 million, took 82 s and 3.8 GB on one formula).
+    std::size_t max_states = 100'000;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--format", opt->format,
@@ -109,6 +112,10 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
   cmd->add_option("--syntax", opt->syntax,
                   "standard: X strong next, WX weak next; spot: X weak next, X[!] strong next")
       ->check(CLI::IsMember({"standard", "spot"}))
+      ->capture_default_str();
+  cmd->add_option("--max-states", opt->max_states,
+                  "give up (status 1) after exploring this many unminimised states")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("formula", opt->formula, "the LTLf formula (quote it)")->required();
   return [opt] {
@@ -126,9 +133,13 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
     }
     std::optional<sabpi::ExplicitDfa> translated;
     try {
-      translated.emplace(sabpi::ltlf::to_dfa(formula));
+      translated.emplace(sabpi::ltlf::to_dfa(formula, {.max_states = opt->max_states}));
     } catch (const std::invalid_argument& e) {
       throw sabpi::cli::UsageError(e.what());  // e.g. more than 32 atoms
+    } catch (const std::length_error&) {
+      std::cerr << "sabpi ltlf: more than " << opt->max_states
+                << " states explored before minimisation; raise --max-states to go on\n";
+      return sabpi::cli::exit_failure;
     }
     const sabpi::ExplicitDfa& dfa = *translated;
     if (opt->format == "dot") {
