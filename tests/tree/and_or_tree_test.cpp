@@ -265,3 +265,38 @@ TEST_SUITE("tree") {
     CHECK(t.node(n).parent == last);
   }
 }
+
+TEST_SUITE("tree") {
+  TEST_CASE("TerminalStorage::drop: the same values and choices while values only rise") {
+    using Keep = sabpi::AndOrTree<int, int, sabpi::ExpectationBackup>;
+    using Drop = sabpi::AndOrTree<int, int, sabpi::ExpectationBackup, sabpi::TerminalStorage::drop>;
+    static_assert(Keep::keeps_terminals && !Drop::keeps_terminals);
+    static_assert(sizeof(Drop::Node) + sizeof(Score) <= sizeof(Keep::Node));
+    Keep keep;
+    Drop drop;
+    const auto both = [&](auto&& f) {
+      f(keep);
+      f(drop);
+    };
+    // A root that stops (terminal 0.6 beats Q = 0.5), then gains a better action two levels
+    // deep; the children of every action are the range up to the next action's first child.
+    both([](auto& t) {
+      const NodeId root = t.add_root(0, {0.6, 0});
+      const ActionId a = t.add_action(root, 1);
+      const NodeId n1 = t.add_outcome(a, 1, 0.5, {1.0, 0});
+      const NodeId n2 = t.add_outcome(a, 2, 0.5, {0.0, 0});
+      t.backup(a);
+      CHECK(t.value(root) == Approx(0.6));
+      CHECK(t.node(root).best == no_id);
+      CHECK(t.children(a) == std::pair<NodeId, NodeId>{n1, n2 + 1});
+      const ActionId b = t.add_action(n2, 2);
+      const NodeId n3 = t.add_outcome(b, 3, 1.0, {0.9, 0});
+      CHECK(t.children(a) == std::pair<NodeId, NodeId>{n1, n2 + 1});  // closed by b
+      CHECK(t.children(b) == std::pair<NodeId, NodeId>{n3, n3 + 1});
+      t.backup(b);
+      CHECK(t.value(n2) == Approx(0.9));
+      CHECK(t.value(root) == Approx(0.95));  // 0.5 * 1 + 0.5 * 0.9
+      CHECK(t.node(root).best == a);
+    });
+  }
+}
