@@ -1,5 +1,5 @@
-// The `sabpi plan` and `sabpi ltlf` commands on the real binary: its JSON report, the Monte-Carlo check of the
-// reported value, usage errors (status 2), the policy file and --help.
+// The `sabpi plan` and `sabpi ltlf` commands on the real binary: its JSON report, the Monte-Carlo
+// check of the reported value, usage errors (status 2), the policy file and --help.
 //
 // Where the binary is: tests/CMakeLists.txt puts test_<component> in <build>/tests/ and the tool
 // goes to <build>/bin/sabpi (cmake/SabpiTargets.cmake, SABPI_BIN_DIR), so the binary is
