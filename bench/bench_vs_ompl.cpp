@@ -29,6 +29,8 @@
 
 #include <sabpi/sabpi.hpp>
 
+#include "solver_bench.hpp"
+
 #if __has_include(<ompl/control/planners/rrt/RRT.h>)
 #define SABPI_BENCH_OMPL 1
 #include <ompl/base/Goal.h>
@@ -212,22 +214,16 @@ Run run_ompl(std::uint64_t iterations) {
 }
 #endif
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 nlohmann::json summary(const std::vector<Run>& runs) {
   std::vector<double> rate, vertices;
   for (const Run& r : runs) {
     rate.push_back(static_cast<double>(r.iterations) / r.seconds);
     vertices.push_back(static_cast<double>(r.vertices));
   }
-  return {{"iterations_per_s", median(rate)},
+  return {{"iterations_per_s", sabpi::bench::median(rate)},
           {"iterations_per_s_min", *std::min_element(rate.begin(), rate.end())},
           {"iterations_per_s_max", *std::max_element(rate.begin(), rate.end())},
-          {"vertices", median(vertices)}};
+          {"vertices", sabpi::bench::median(vertices)}};
 }
 
 [[noreturn]] void usage() {
