@@ -15,7 +15,10 @@
 //
 // Usage: bench_vs_ompl [--iterations N ...] [--seeds S] [--repeat R]
 // Prints one JSON object per iteration budget (JSON lines), medians over the seeds x repeats,
-// with ours_iterations_per_s, ompl_iterations_per_s, ratio and the tree sizes.
+// with ours_iterations_per_s, ompl_iterations_per_s, ratio and the tree sizes. "ours" runs the
+// default SolverParams, whose nearest neighbour is (1 + 1)-approximate; "ours_exact_nn" and
+// "ratio_exact_nn" are the same with the exact search (nn_approximation = 0), as OMPL's GNAT.
+// The two build different trees: compare the vertices too.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -108,7 +111,8 @@ struct Run {
 /// sabpi: a PoHmm with one environment and no regions (one belief, never accepting), so the
 /// planner runs its whole code path and the tree only grows.
 template <template <class...> class Planner>
-Run run_ours(std::uint64_t iterations, std::uint64_t seed) {
+Run run_ours(std::uint64_t iterations, std::uint64_t seed,
+             double nn_approximation = sabpi::SolverParams{}.nn_approximation) {
   using Model = sabpi::PoHmm<State, sabpi::ExplicitDfa>;
   auto task = sabpi::ExplicitDfa::from_ltlf("F goal");
   sabpi::Environment env({1.0});
@@ -122,9 +126,12 @@ Run run_ours(std::uint64_t iterations, std::uint64_t seed) {
                                                   .sample_lower = dynamics.state_lower(),
                                                   .sample_upper = dynamics.state_upper()};
   constexpr std::size_t k = 1000;
-  Planner<CarWithObstacles, Model> solver(
-      std::move(problem),
-      {.k = k, .t_prop = 10 * kPropagationStep, .dt = kPropagationStep, .seed = seed});
+  Planner<CarWithObstacles, Model> solver(std::move(problem),
+                                          {.k = k,
+                                           .t_prop = 10 * kPropagationStep,
+                                           .dt = kPropagationStep,
+                                           .seed = seed,
+                                           .nn_approximation = nn_approximation});
   const auto t0 = std::chrono::steady_clock::now();
   const auto result = solver.solve({.iterations = (iterations + k - 1) / k});
   const auto t1 = std::chrono::steady_clock::now();
@@ -260,10 +267,11 @@ int main(int argc, char** argv) {
   ompl::RNG::setSeed(1);
 #endif
   for (const std::uint64_t n : budgets) {
-    std::vector<Run> sabpi_runs, rrt_runs, ompl_runs;
+    std::vector<Run> sabpi_runs, exact_runs, rrt_runs, ompl_runs;
     for (std::uint64_t r = 0; r < repeat; ++r)
       for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
         sabpi_runs.push_back(run_ours<SaBPIPlanner>(n, seed));
+        exact_runs.push_back(run_ours<SaBPIPlanner>(n, seed, 0.0));
         rrt_runs.push_back(run_ours<RrtPlanner>(n, seed));
 #if SABPI_BENCH_OMPL
         ompl_runs.push_back(run_ompl(n));
@@ -273,6 +281,7 @@ int main(int argc, char** argv) {
     const auto ours = summary(sabpi_runs);
     out["ours_iterations_per_s"] = ours["iterations_per_s"];
     out["ours"] = ours;
+    out["ours_exact_nn"] = summary(exact_runs);
     out["ours_whole_tree_rrt"] = summary(rrt_runs);
     if (!ompl_runs.empty()) {
       const auto theirs = summary(ompl_runs);
@@ -280,6 +289,8 @@ int main(int argc, char** argv) {
       out["ompl"] = theirs;
       out["ratio"] =
           ours["iterations_per_s"].get<double>() / theirs["iterations_per_s"].get<double>();
+      out["ratio_exact_nn"] = out["ours_exact_nn"]["iterations_per_s"].get<double>() /
+                              theirs["iterations_per_s"].get<double>();
       out["ratio_whole_tree_rrt"] = out["ours_whole_tree_rrt"]["iterations_per_s"].get<double>() /
                                     theirs["iterations_per_s"].get<double>();
     } else {

@@ -46,9 +46,9 @@ TEST_SUITE("cli") {
     const Run r =
         run("plan --env door-key --seed 1 --iterations 300 --report json --evaluate 2000 --quiet");
     const nlohmann::json j = parse_report(r);
-    for (const char* key :
-         {"env", "algorithm", "seed", "value", "iterations", "nodes", "seconds", "stop_reason", "k",
-          "c", "t_prop", "dt", "mc_runs", "mc_success", "mc_stderr", "mc_mismatches"})
+    for (const char* key : {"env", "algorithm", "seed", "value", "iterations", "nodes", "seconds",
+                            "stop_reason", "k", "c", "t_prop", "dt", "nn_approximation", "mc_runs",
+                            "mc_success", "mc_stderr", "mc_mismatches"})
       CHECK_MESSAGE(j.contains(key), "missing ", key);
     CHECK(j["env"] == "door-key");
     CHECK(j["algorithm"] == "sabpi");
@@ -138,9 +138,10 @@ TEST_SUITE("cli") {
     for (const Case& c :
          {Case{"--k 0", "k"}, Case{"--c -1", "--c"}, Case{"--dt 0", "--dt"},
           Case{"--dt -0.5", "--dt"}, Case{"--t-prop 0.01", "--t-prop"}, Case{"--time -1", "--time"},
-          Case{"--env nope", "--env"}, Case{"--seed -1", "--seed"},
-          Case{"--iterations -3", "--iterations"}, Case{"--evaluate 0", "--evaluate"},
-          Case{"--report xml", "--report"}, Case{"--target 2", "--target"}}) {
+          Case{"--nn-approximation -1", "--nn-approximation"}, Case{"--env nope", "--env"},
+          Case{"--seed -1", "--seed"}, Case{"--iterations -3", "--iterations"},
+          Case{"--evaluate 0", "--evaluate"}, Case{"--report xml", "--report"},
+          Case{"--target 2", "--target"}}) {
       std::string args = c.args;
       if (args.find("--env") == std::string::npos) args = "--env door-key " + args;
       if (args.find("--iterations") == std::string::npos) args += " --iterations 1";

@@ -112,6 +112,8 @@ TEST_SUITE("reliability") {
     SABPI_CHECK_THROWN(
         "ValidationError: params.t_prop = 0.01: must be >= dt = 0.050000000000000003",
         DoorKeySolver(sabpi::door_key(), {.t_prop = 0.01, .dt = 0.05}));
+    SABPI_CHECK_THROWN("ValidationError: params.nn_approximation = -0.5: must be finite and >= 0",
+                       DoorKeySolver(sabpi::door_key(), {.nn_approximation = -0.5}));
     auto problem = sabpi::door_key();
     problem.start = {not_a_number, 1};
     SABPI_CHECK_THROWN("ValidationError: start[0] = nan: must be a finite number",

@@ -206,6 +206,56 @@ TEST_SUITE("spatial") {
     CHECK(none.id == sabpi::no_neighbor);
   }
 
+  TEST_CASE("approximate search: within (1 + eps) of the exact distance, and fewer distances") {
+    // A metric that counts its distance calls, to see that the approximation prunes more.
+    struct CountingMetric {
+      Se2RMetric inner;
+      std::uint64_t* calls;
+      double distance(const Vec4& a, const Vec4& b) const {
+        ++*calls;
+        return inner.distance(a, b);
+      }
+      double box_distance_bound(const Vec4& q, const Vec4& lo, const Vec4& hi) const {
+        return inner.box_distance_bound(q, lo, hi);
+      }
+    };
+    for (const double eps : {0.25, 1.0, 3.0}) {
+      CAPTURE(eps);
+      PointGen rng(11);
+      std::uint64_t exact_calls = 0;
+      std::uint64_t approx_calls = 0;
+      SpatialIndex<Vec4, CountingMetric> exact(CountingMetric{{}, &exact_calls});
+      SpatialIndex<Vec4, CountingMetric> approx(CountingMetric{{}, &approx_calls},
+                                                {.approximation = eps});
+      BruteForceIndex<Vec4, Se2RMetric> brute;
+      std::vector<Vec4> points;
+      int strictly_farther = 0;
+      for (std::uint32_t i = 0; i < 20000; ++i) {
+        const Vec4 p = rng.se2r();
+        points.push_back(p);
+        exact.insert(p, i);
+        approx.insert(p, i);
+        brute.insert(p, i);
+        if (i % 10 != 0) continue;
+        // Queries drawn from a wider box than the points, as an RRT's samples are.
+        Vec4 q = rng.se2r();
+        q.head<2>() *= 1.5;
+        const auto want = brute.nearest_neighbor(q);
+        const auto got = approx.nearest_neighbor(q);
+        REQUIRE(got.id != sabpi::no_neighbor);
+        CHECK(got.distance == Se2RMetric{}.distance(q, points[got.id]));
+        CHECK(got.distance >= want.distance);
+        CHECK(got.distance <= (1.0 + eps) * want.distance);
+        strictly_farther += got.distance > want.distance;
+        CHECK(exact.nearest_neighbor(q).id == want.id);
+      }
+      // It really approximates (some answers are not the nearest) and saves work.
+      CHECK(strictly_farther > 0);
+      CHECK(approx_calls < exact_calls);
+      MESSAGE("eps ", eps, ": distance calls ", approx_calls, " against ", exact_calls);
+    }
+  }
+
   TEST_CASE("degenerate inputs") {
     SUBCASE("empty index answers no_neighbor") {
       SpatialIndex<Vec2, EuclideanMetric<Vec2>> index;

@@ -219,6 +219,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     j["c"] = opt.params.c;
     j["t_prop"] = opt.params.t_prop;
     j["dt"] = opt.params.dt;
+    j["nn_approximation"] = opt.params.nn_approximation;
     j["target"] = opt.target;
     j["iteration_limit"] = limits.iterations == std::numeric_limits<std::uint64_t>::max()
                                ? nlohmann::ordered_json(nullptr)
@@ -246,7 +247,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     std::cout << "env          " << opt.env << '\n'
               << "algorithm    " << opt.algorithm << " (seed " << opt.seed << ", k " << p.k
               << ", c " << number(p.c) << ", t_prop " << number(p.t_prop) << ", dt " << number(p.dt)
-              << ")\n"
+              << ", nn_approximation " << number(p.nn_approximation) << ")\n"
               << "value        " << number(result.value, 9)
               << " (exact success probability of the policy under the model)\n"
               << "upper bound  " << number(upper_bound, 9)
@@ -352,6 +353,10 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       ->default_str(number(defaults.t_prop));
   cmd->add_option("--dt", opt->params.dt, "integration step, seconds")
       ->default_str(number(defaults.dt));
+  cmd->add_option("--nn-approximation", opt->params.nn_approximation,
+                  "the Explore step's node may be up to 1 + this times farther than the nearest "
+                  "(0: exact nearest neighbour)")
+      ->default_str(number(defaults.nn_approximation));
   cmd->add_option("--target", opt->target, "stop once the value reaches this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();

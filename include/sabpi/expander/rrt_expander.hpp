@@ -51,7 +51,9 @@ class RrtExpander {
   using State = typename D::State;
   using Index = SpatialIndex<State, DynamicsMetric<D>>;
 
-  explicit RrtExpander(const D& dynamics) : metric_{&dynamics} {}
+  /// Every mode's index gets `index` (`SaBPI` passes `SolverParams::nn_approximation` in it).
+  explicit RrtExpander(const D& dynamics, SpatialIndexParams index = {})
+      : metric_{&dynamics}, index_params_(index) {}
 
   /// Forgets every mode (a new solve).
   void reset() {
@@ -130,11 +132,13 @@ class RrtExpander {
 
   std::uint32_t slot(std::uint32_t mode) {
     auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
-    if (fresh) modes_.push_back({Index(metric_), Index(metric_), false});
+    if (fresh)
+      modes_.push_back({Index(metric_, index_params_), Index(metric_, index_params_), false});
     return it->second;
   }
 
   DynamicsMetric<D> metric_;
+  SpatialIndexParams index_params_;
   std::vector<Mode> modes_;
   std::unordered_map<std::uint32_t, std::uint32_t> slot_of_mode_;
   std::vector<std::uint32_t> active_;

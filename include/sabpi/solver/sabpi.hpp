@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -26,6 +27,7 @@
 #include "sabpi/random/rng.hpp"
 #include "sabpi/sampler/uniform_sampler.hpp"
 #include "sabpi/solver/belief_tree.hpp"
+#include "sabpi/spatial/spatial_index.hpp"
 #include "sabpi/tree/and_or_tree.hpp"
 
 namespace sabpi {
@@ -37,6 +39,10 @@ struct SolverParams {
   double t_prop = 1.0;     ///< longest duration of one control, seconds
   double dt = 0.05;        ///< integration step, seconds
   std::uint64_t seed = 1;  ///< the only source of randomness
+  /// ε >= 0: the Explore step's "nearest" node may be up to (1 + ε) times farther from the
+  /// sample than the nearest one (0: exact). The approximate search is 1.5 to 2.5 times faster
+  /// and measured no worse per second (docs/performance.md); values stay exact either way.
+  double nn_approximation = 1.0;
 
   /// Throws ValidationError naming the field.
   void validate() const {
@@ -45,6 +51,8 @@ struct SolverParams {
     detail::require(std::isfinite(dt) && dt > 0, "params.dt", dt, "must be > 0");
     detail::require(std::isfinite(t_prop) && t_prop >= dt, "params.t_prop", t_prop,
                     "must be >= dt = " + detail::to_text(dt));
+    detail::require(std::isfinite(nn_approximation) && nn_approximation >= 0,
+                    "params.nn_approximation", nn_approximation, "must be finite and >= 0");
   }
 };
 
@@ -199,7 +207,7 @@ class BeliefTreePlanner {
       : problem_(std::move(problem)),
         params_((params.validate(), params)),
         sampler_(problem_.dynamics, problem_.sample_lower, problem_.sample_upper),
-        expander_(problem_.dynamics),
+        expander_(make_expander(problem_.dynamics, params_)),
         rng_(params.seed) {
     problem_.validate();
     reset();
@@ -299,6 +307,14 @@ class BeliefTreePlanner {
   const SolverParams& params() const { return params_; }
 
  private:
+  /// An expander that takes index knobs gets the approximation; any other, the dynamics alone.
+  static E make_expander(const D& dynamics, const SolverParams& params) {
+    if constexpr (std::constructible_from<E, const D&, SpatialIndexParams>)
+      return E(dynamics, SpatialIndexParams{.approximation = params.nn_approximation});
+    else
+      return E(dynamics);
+  }
+
   bool iterate_until(std::chrono::steady_clock::time_point deadline) {
     expander_.clear();
     if constexpr (Selection::bandit) {

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// `SpatialIndex`: exact nearest neighbour under a generic metric, with cheap inserts and a
-/// cheap rebuild, for the RRT-style Explore step (DESIGN §2): the index is rebuilt from the
-/// selected policy subtree every iteration, then takes k queries interleaved with inserts.
+/// `SpatialIndex`: exact (or (1 + ε)-approximate) nearest neighbour under a generic metric, with
+/// cheap inserts and a cheap rebuild, for the RRT-style Explore step (DESIGN §2): the index is
+/// rebuilt from the selected policy subtree every iteration, then takes k queries interleaved with
+/// inserts.
 ///
 /// Structure: the logarithmic method of Bentley and Saxe ("Decomposable searching problems I:
 /// Static-to-dynamic transformation", J. Algorithms 1(4), 1980) over static k-d trees
@@ -14,6 +15,7 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -30,9 +32,15 @@ struct SpatialIndexParams {
   /// Inserted points wait in a linear buffer; when it holds this many they are merged into the
   /// forest. At least 1.
   std::uint32_t buffer_size = 32;
+  /// ε >= 0: `nearest` may answer any point within (1 + ε) times the exact nearest distance.
+  /// The search prunes a box whose bound, times 1 + ε, exceeds the best distance found (Arya
+  /// and Mount's approximate search), which visits far fewer leaves for queries away from the
+  /// points. 0 (the default) is the exact search, with the smallest-id tie rule.
+  double approximation = 0.0;
 };
 
-/// \brief Exact nearest-neighbour index over points `P` under `Metric`, with inserts.
+/// \brief Nearest-neighbour index over points `P` under `Metric`, with inserts: exact, or
+/// (1 + ε)-approximate with `SpatialIndexParams::approximation`.
 ///
 /// With a `BoxBoundedMetric` the points live in a forest of static k-d trees of decreasing
 /// sizes plus a small buffer of the newest points (the logarithmic method): an insert appends
@@ -64,8 +72,9 @@ class SpatialIndex {
 
   /// An empty index over `metric`.
   explicit SpatialIndex(Metric metric = Metric{}, Params params = {})
-      : metric_(std::move(metric)), params_(params) {
+      : metric_(std::move(metric)), params_(params), prune_factor_(1.0 + params.approximation) {
     assert(params_.leaf_size >= 1 && params_.buffer_size >= 1);
+    assert(params_.approximation >= 0.0 && prune_factor_ < std::numeric_limits<double>::infinity());
     // Nothing reserved: a planner keeps two indices per discrete mode, most of them small.
   }
 
@@ -136,7 +145,8 @@ class SpatialIndex {
     }
   }
 
-  /// The id of the point nearest to `q` (smallest id among ties). Precondition: `!empty()`.
+  /// The id of the point nearest to `q` (smallest id among ties; with `approximation` ε > 0,
+  /// of a point within (1 + ε) times the nearest distance). Precondition: `!empty()`.
   [[nodiscard]] std::uint32_t nearest(const P& q) const {
     assert(!empty());
     return nearest_neighbor(q).id;
@@ -149,7 +159,8 @@ class SpatialIndex {
 
   /// The nearest point whose id satisfies `accept(id)` (called only on candidates that would
   /// improve the answer); `{no_neighbor, inf}` if none does. A filter that rejects many points
-  /// degrades the search towards a scan.
+  /// degrades the search towards a scan. With `approximation` ε > 0: an accepted point within
+  /// (1 + ε) times the distance of the nearest accepted one.
   template <class Filter>
   [[nodiscard]] Neighbor nearest_neighbor_if(const P& q, Filter&& accept) const {
     Neighbor best;
@@ -162,7 +173,7 @@ class SpatialIndex {
       }
       std::sort(order, order + num_trees_);
       for (std::uint32_t i = 0; i < num_trees_; ++i) {
-        if (!(order[i].first <= best.distance)) break;
+        if (!(order[i].first * prune_factor_ <= best.distance)) break;
         const Tree& tree = trees_[order[i].second];
         search(tree, 0, q, best, accept);
       }
@@ -410,8 +421,10 @@ class SpatialIndex {
     }
   }
 
-  /// Branch and bound: visit the nearer child box first; visit a box only if its bound does
-  /// not exceed the best distance (equal bounds are visited, for the smallest-id tie rule).
+  /// Branch and bound: visit the nearer child box first; visit a box only if its bound (times
+  /// 1 + ε) does not exceed the best distance (equal bounds are visited, for the smallest-id
+  /// tie rule). Sound for the approximation: a pruned box holds no point nearer than
+  /// best / (1 + ε), and best only falls.
   /// `flatten` inlines the metric's calls, which compilers otherwise leave out of line for a
   /// compound metric (10% of the query time measured on SE(2) x R).
   template <class Filter>
@@ -426,12 +439,15 @@ class SpatialIndex {
     const std::uint32_t right = nd.right;
     const double bl = bound(q, tree.nodes[left].box);
     const double br = bound(q, tree.nodes[right].box);
+    // Exact search: prune_factor_ = 1, and the products are the bounds themselves.
+    const double fl = bl * prune_factor_;
+    const double fr = br * prune_factor_;
     if (bl <= br) {
-      if (bl <= best.distance) search(tree, left, q, best, accept);
-      if (br <= best.distance) search(tree, right, q, best, accept);
+      if (fl <= best.distance) search(tree, left, q, best, accept);
+      if (fr <= best.distance) search(tree, right, q, best, accept);
     } else {
-      if (br <= best.distance) search(tree, right, q, best, accept);
-      if (bl <= best.distance) search(tree, left, q, best, accept);
+      if (fr <= best.distance) search(tree, right, q, best, accept);
+      if (fl <= best.distance) search(tree, left, q, best, accept);
     }
   }
 
@@ -439,6 +455,7 @@ class SpatialIndex {
 
   Metric metric_;
   Params params_;
+  double prune_factor_;  ///< 1 + approximation
   /// The newest points (fewer than `buffer_size` with a tree; all of them without).
   std::vector<Entry> buffer_;
   /// Tree slots; the first `num_trees_` are live, in strictly decreasing size.
