@@ -200,3 +200,55 @@ TEST_SUITE("bandit") {
     CHECK(t.action(n - 1).visits == 1);
   }
 }
+
+TEST_SUITE("bandit") {
+  TEST_CASE("select's cached action arrays choose as the list walk does, while arms are added") {
+    // A root with many arms (past the array threshold), arms added between selections, Q
+    // values drawn from few levels so that scores tie and the tie-breaker and the newest-first
+    // order decide; some arms untried. Every selection must pick what `choose` picks.
+    for (const double c : {0.0, 0.05, 1.0}) {
+      CAPTURE(c);
+      Tree tree;
+      const NodeId root = tree.add_root(0, {0, 0});
+      std::uint64_t state = 12345;
+      const auto next = [&state] {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<std::uint32_t>(state >> 33);
+      };
+      const auto add_arm = [&] {
+        const ActionId a = tree.add_action(root, 0);
+        tree.add_outcome(a, 0, 1.0, {0.1 * (next() % 4), 0.5 * (next() % 2)});
+        tree.backup(a);
+        tree.action(a).visits = next() % 8 == 0 ? 0 : 1 + next() % 3;
+      };
+      for (int i = 0; i < 40; ++i) add_arm();
+      UcbSt ucb;
+      std::vector<NodeId> out;
+      int checked = 0;
+      for (int round = 0; round < 400; ++round) {
+        for (std::uint32_t k = next() % 4; k > 0; --k) add_arm();
+        // select increments N(root) before choosing: compare against the same counts.
+        ++tree.node(root).visits;
+        const ActionId expect = UcbSt::choose(tree, root, c);
+        --tree.node(root).visits;
+        out.clear();
+        ucb.select(tree, root, c, out);
+        REQUIRE(out.size() == 2);
+        CHECK(tree.node(out[1]).parent == expect);
+        ++checked;
+      }
+      CHECK(checked == 400);
+      CHECK(ucb.memory_bytes() > 0);  // the root's array exists
+      // A new, smaller tree: the arrays are dropped, and choices stay right.
+      Tree small;
+      const NodeId r = small.add_root(0, {0, 0});
+      const ActionId a = small.add_action(r, 0);
+      small.add_outcome(a, 0, 1.0, {0.5, 0});
+      small.backup(a);
+      small.action(a).visits = 1;
+      out.clear();
+      ucb.select(small, r, c, out);
+      CHECK(out.size() == 2);
+    }
+  }
+}

@@ -5,9 +5,12 @@
 /// paper. Each OR node is a multi-armed bandit over its actions; an action's arm value is
 /// its exact Q-value.
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 #include "sabpi/tree/and_or_tree.hpp"
@@ -21,12 +24,22 @@ namespace sabpi {
 /// scores go to the better tie-breaker of Q), N(n, a) += 1, and recurse into every outcome
 /// of that action. With c = 0 it follows the greedy
 /// (current best) policy. Works on any tree with `AndOrTree`'s node and action fields.
+///
+/// `select` keeps, for each node with many actions, the ids of its actions in an array of
+/// its own, so that scoring them reads independent addresses instead of following the
+/// `next_sibling` chain, one dependent cache miss per action (a node can hold 10^4 actions
+/// at 10^6 nodes). It visits the actions in the same order and computes the same scores as
+/// `choose`, so it makes the same choices. The array is brought up to date from the head of
+/// the node's list, where new actions go; actions are never removed. Call `clear()` when the
+/// tree is cleared or replaced (a tree with fewer actions than before clears it by itself).
 class UcbSt {
  public:
   /// Appends the nodes of the selected subtree to `out` (root first, depth-first) and
   /// returns their number. Iterative: trees can be far deeper than the call stack.
   template <class Tree>
   std::size_t select(Tree& tree, NodeId root, double c, std::vector<NodeId>& out) {
+    if (tree.num_actions() < actions_seen_) clear();  // a new tree
+    actions_seen_ = tree.num_actions();
     const std::size_t before = out.size();
     stack_.clear();
     stack_.push_back(root);
@@ -36,7 +49,7 @@ class UcbSt {
       out.push_back(n);
       auto& node = tree.node(n);
       ++node.visits;
-      const ActionId a = choose(tree, n, c);
+      const ActionId a = choose_cached(tree, n, c);
       if (a == no_id) continue;
       ++tree.action(a).visits;
       const auto [first, last] = tree.children(a);
@@ -50,28 +63,115 @@ class UcbSt {
   static ActionId choose(const Tree& tree, NodeId n, double c) {
     const auto& node = tree.node(n);
     if (node.first_action == no_id) return no_id;
-    const double log_n = std::log(static_cast<double>(node.visits > 0 ? node.visits : 1));
-    ActionId best = no_id;
-    Score best_score{-std::numeric_limits<double>::infinity(), 0};
-    for (ActionId a = node.first_action; a != no_id; a = tree.action(a).next_sibling) {
+    Chooser<Tree> pick(tree, node, c);
+    for (ActionId a = node.first_action; a != no_id; a = tree.action(a).next_sibling)
+      if (pick.consider(a)) break;
+    return pick.best;
+  }
+
+  /// Forgets the cached action arrays.
+  void clear() {
+    arms_.clear();
+    actions_seen_ = 0;
+  }
+
+  /// Bytes held by the cached action arrays (about, for the map's own nodes).
+  std::size_t memory_bytes() const {
+    std::size_t bytes = stack_.capacity() * sizeof(NodeId);
+    for (const auto& [n, ids] : arms_)
+      bytes += ids.capacity() * sizeof(ActionId) + sizeof(n) + sizeof(ids) + 2 * sizeof(void*);
+    return bytes;
+  }
+
+ private:
+  /// Nodes with fewer actions are walked along their list: an array would cost more memory
+  /// than it saves time.
+  static constexpr std::size_t min_cached_arms = 32;
+
+  /// The UCB1 argmax, fed the actions in list order (newest first).
+  template <class Tree>
+  struct Chooser {
+    Chooser(const Tree& t, const typename Tree::Node& node, double c_)
+        : tree(t),
+          c(c_),
+          log_n(std::log(static_cast<double>(node.visits > 0 ? node.visits : 1))),
+          bonus_once(c_ > 0 ? c_ * std::sqrt(2.0 * log_n / 1U) : 0.0) {}
+
+    /// Scores action a; true when a decides the choice at once (untried, with c > 0).
+    bool consider(ActionId a) {
       const auto& act = tree.action(a);
-      if (act.visits == 0) {
-        if (c > 0) return a;  // untried arms first
-        // with c = 0 the choice is purely greedy: untried arms compete by their Q
+      if (act.visits == 0 && c > 0) {  // untried arms first
+        best = a;
+        return true;
       }
+      // With c = 0 the choice is purely greedy: untried arms compete by their Q. Most arms
+      // were pulled once (their creation): their bonus is computed once, the same value.
       const double bonus =
-          (c > 0 && act.visits > 0) ? c * std::sqrt(2.0 * log_n / act.visits) : 0.0;
+          (c > 0 && act.visits > 0)
+              ? (act.visits == 1 ? bonus_once : c * std::sqrt(2.0 * log_n / act.visits))
+              : 0.0;
       const Score score{act.q.value + bonus, act.q.tie};
       if (best == no_id || score.beats(best_score)) {
         best_score = score;
         best = a;
       }
+      return false;
     }
-    return best;
+
+    const Tree& tree;
+    double c;
+    double log_n;
+    double bonus_once;
+    ActionId best = no_id;
+    Score best_score{-std::numeric_limits<double>::infinity(), 0};
+  };
+
+  /// `choose`, reading a busy node's actions from its array.
+  template <class Tree>
+  ActionId choose_cached(const Tree& tree, NodeId n, double c) {
+    const auto& node = tree.node(n);
+    if (node.first_action == no_id) return no_id;
+    auto it = arms_.find(n);
+    if (it == arms_.end()) {
+      // Walk the list; a long one gets its array (oldest first, so new ids append).
+      Chooser<Tree> pick(tree, node, c);
+      std::size_t count = 0;
+      ActionId a = node.first_action;
+      for (; a != no_id; a = tree.action(a).next_sibling, ++count)
+        if (pick.consider(a)) break;
+      if (a == no_id && count >= min_cached_arms) {
+        std::vector<ActionId>& ids = arms_[n];
+        ids.reserve(count);
+        for (ActionId b = node.first_action; b != no_id; b = tree.action(b).next_sibling)
+          ids.push_back(b);
+        std::reverse(ids.begin(), ids.end());
+      }
+      return pick.best;
+    }
+    std::vector<ActionId>& ids = it->second;
+    // New actions sit at the head of the list, newer (larger ids) than every cached one.
+    const std::size_t old_size = ids.size();
+    const ActionId newest_cached = ids.back();
+    for (ActionId a = node.first_action; a != no_id && a > newest_cached;
+         a = tree.action(a).next_sibling)
+      ids.push_back(a);
+    std::reverse(ids.begin() + static_cast<std::ptrdiff_t>(old_size), ids.end());
+    Chooser<Tree> pick(tree, node, c);
+    // Newest first, as the list; the prefetch distance hides the misses behind the scoring.
+    constexpr std::size_t ahead = 8;
+    const std::size_t m = ids.size();
+    for (std::size_t i = m; i-- > 0;) {
+#if defined(__GNUC__)
+      if (i >= ahead) __builtin_prefetch(&tree.action(ids[i - ahead]));
+#endif
+      if (pick.consider(ids[i])) break;
+    }
+    return pick.best;
   }
 
- private:
   std::vector<NodeId> stack_;
+  std::unordered_map<NodeId, std::vector<ActionId>> arms_;
+  std::size_t actions_seen_ = 0;
 };
 
 }  // namespace sabpi

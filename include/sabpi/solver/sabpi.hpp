@@ -218,6 +218,7 @@ class BeliefTreePlanner {
   /// Forgets the tree and restarts from the root with the same seed.
   void reset() {
     tree_.clear();
+    ucb_.clear();
     problem_.model.clear_beliefs();
     rng_.reseed(params_.seed);
     stats_ = {};
@@ -293,9 +294,10 @@ class BeliefTreePlanner {
     return s;
   }
 
-  /// Bytes held by the tree, the beliefs and the expander's indices (what `max_bytes` caps).
+  /// Bytes held by the tree, the beliefs, UCB-ST's action arrays and the expander's indices
+  /// (what `max_bytes` caps).
   std::size_t memory_bytes() const {
-    std::size_t bytes = tree_.memory_bytes() + problem_.model.memory_bytes();
+    std::size_t bytes = tree_.memory_bytes() + problem_.model.memory_bytes() + ucb_.memory_bytes();
     if constexpr (requires { expander_.memory_bytes(); }) bytes += expander_.memory_bytes();
     return bytes;
   }
