@@ -79,6 +79,9 @@ class Recorded {
                             const State& hi) const requires sabpi::IndexableDynamics<D> {
     return inner_.box_distance_bound(q, lo, hi);
   }
+  bool stuck(const State& x, double dt) const requires sabpi::StuckAwareDynamics<D> {
+    return inner_.stuck(x, dt);
+  }
   Control control_lower() const { return inner_.control_lower(); }
   Control control_upper() const { return inner_.control_upper(); }
 

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace {
@@ -125,5 +126,40 @@ TEST_SUITE("dynamics") {
       xc = car.step(xc, u, 0.02);
     }
     CHECK(xf.head<4>() == xc);
+  }
+
+  TEST_CASE("fuel car: a state it calls stuck cannot take one valid step, under any control") {
+    // Sound means: stuck(x, dt) only where every control ends the first step invalid.
+    // Tight enough to matter: just above the bound, braking still gives a valid step.
+    const sabpi::Integrated<sabpi::FuelCar> car;
+    static_assert(sabpi::StuckAwareDynamics<decltype(car)>);
+    const double dt = 0.05;
+    std::uint64_t s = 7;
+    const auto uniform = [&s](double lo, double hi) {
+      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+      return lo + (hi - lo) * static_cast<double>(s >> 11) * 0x1.0p-53;
+    };
+    int stuck = 0;
+    int movable_near_bound = 0;
+    for (int i = 0; i < 20000; ++i) {
+      sabpi::FuelCar::State x;
+      x << uniform(1, 9), uniform(1, 9), uniform(-3, 3), uniform(-1, 1), uniform(0, 0.003);
+      const bool says_stuck = car.stuck(x, dt);
+      bool some_valid = false;
+      for (double a = -0.5; a <= 0.5 && !some_valid; a += 0.05)
+        for (const double w : {-0.5, 0.0, 0.5})
+          if (car.is_valid(car.step(x, sabpi::FuelCar::Control{a, w}, dt))) some_valid = true;
+      if (says_stuck) {
+        ++stuck;
+        CHECK_MESSAGE(!some_valid, "stuck state moved: fuel ", x[4], ", v ", x[3]);
+      } else if (some_valid && x[4] < 0.0011) {
+        ++movable_near_bound;
+      }
+    }
+    CHECK(stuck > 1000);
+    CHECK(movable_near_bound > 100);
+    sabpi::FuelCar::State full;
+    full << 5, 5, 0, 0.5, 1.0;
+    CHECK_FALSE(car.stuck(full, dt));
   }
 }

@@ -70,6 +70,20 @@ concept IndexableDynamics = Dynamics<D> && requires(const D& d, const typename D
   { d.box_distance_bound(x, x, x) } -> std::convertible_to<double>;
 };
 
+/// \brief A `Dynamics` that can tell that a state cannot move at all: optional, a planner
+/// uses it to keep such states out of its nearest-neighbour contests.
+///
+/// Must provide: `stuck(x, dt)`, true only if every control makes the first step of length
+/// dt from x invalid.
+/// The compiler cannot check: that it never says true of a state some control can leave
+/// (false is always safe). A planner never expands a stuck node: every Explore step from it
+/// would be spent on nothing (Rock-Sample's empty tanks were 90% of its failed steps).
+/// Satisfied by: `Integrated<FuelCar>` (and obstacles around it).
+template <class D>
+concept StuckAwareDynamics = Dynamics<D> && requires(const D& d, const typename D::State& x) {
+  { d.stuck(x, 0.05) } -> std::convertible_to<bool>;
+};
+
 /// \brief Random states, controls and durations for the Explore step.
 ///
 /// Must provide: construction as `S(dynamics, lo, hi)` from the dynamics and the problem's

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -84,6 +85,19 @@ class FuelCar {
     const double df = q[4] < lo[4] ? lo[4] - q[4] : (q[4] > hi[4] ? q[4] - hi[4] : 0.0);
     return car_.box_distance_bound(q.head<4>(), lo.head<4>(), hi.head<4>()) +
            params_.fuel_weight * df;
+  }
+
+  /// Whether no control keeps the car valid for one step of length dt, because the tank
+  /// cannot pay for it. Within a step the speed changes by at most a_max dt, so every
+  /// derivative sample burns at least c0 + c1 (|v| - a_max dt)^+, and an integrator that
+  /// averages such samples with non-negative weights (Euler, RK4) burns at least dt times
+  /// that. The margin (1e-9, relative) keeps rounding on the safe side: true means stuck.
+  bool stuck(const State& x, double dt) const {
+    const double a_max =
+        std::max(std::abs(car_.control_lower()[0]), std::abs(car_.control_upper()[0]));
+    const double v_min = std::max(0.0, std::abs(x[3]) - a_max * dt);
+    const double least_burn = dt * (params_.idle_burn + params_.speed_burn * v_min);
+    return x[4] < least_burn * (1.0 - 1e-9);
   }
 
   const Params& params() const { return params_; }

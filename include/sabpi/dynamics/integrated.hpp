@@ -50,6 +50,9 @@ class Integrated {
 
   /// The model's own limits (bounds, speed, fuel, attitude).
   bool is_valid(const State& x) const { return model_.is_valid(x); }
+  /// The model's `stuck(x, dt)`, where it has one: no control keeps x valid for a step of dt.
+  bool stuck(const State& x, double dt) const requires requires(const M& m) { m.stuck(x, dt); }
+  { return model_.stuck(x, dt); }
   /// The model's metric.
   double distance(const State& a, const State& b) const { return model_.distance(a, b); }
   /// Lower bound of `distance(q, p)` over p in the box [lo, hi].

@@ -34,6 +34,9 @@ class WithObstacles {
   bool is_valid(const State& x) const {
     return dynamics_.is_valid(x) && static_cast<bool>(free_space_(x));
   }
+  /// Stuck if the inner dynamics is (obstacles only remove valid states), where it says.
+  bool stuck(const State& x, double dt) const requires requires(const D& d) { d.stuck(x, dt); }
+  { return dynamics_.stuck(x, dt); }
   /// The inner metric.
   double distance(const State& a, const State& b) const { return dynamics_.distance(a, b); }
   /// The inner box bound, when the inner dynamics is indexable.

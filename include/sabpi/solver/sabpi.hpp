@@ -239,12 +239,12 @@ class BeliefTreePlanner {
     const RegionMask occ0 = problem_.model.occupancy(x0);
     tree_.add_root({x0, occ0, b0, 0}, Semantics::leaf(problem_.model, b0));
     expander_.reset();
-    if (improvable(0)) expander_.add(0, x0, mode(b0, occ0));
+    if (expandable(0)) expander_.add(0, x0, mode(b0, occ0));
     refresh_value();
   }
 
   /// One iteration of Algorithm 1: select a subtree, explore it k times. Returns false when
-  /// no node anywhere can improve (the tree is exhausted).
+  /// no node anywhere can grow: none can improve, or those that could are stuck (exhausted).
   bool iterate() { return iterate_until(std::chrono::steady_clock::time_point::max()); }
 
   /// Runs iterations until a limit is reached.
@@ -323,7 +323,7 @@ class BeliefTreePlanner {
       subtree_.clear();
       ucb_.select(tree_, 0, params_.c, subtree_);
       for (NodeId n : subtree_)
-        if (improvable(n)) {
+        if (expandable(n)) {
           const auto& d = tree_.node(n).data;
           const std::uint32_t m = mode(d.belief, d.occupancy);
           expander_.activate(m);
@@ -335,7 +335,7 @@ class BeliefTreePlanner {
     ++stats_.iterations;
     if (expander_.size() == 0) {
       refresh_value();
-      return any_improvable();
+      return any_expandable();
     }
     for (std::size_t j = 0; j < params_.k && expander_.size() > 0; ++j) {
       explore_once();
@@ -372,9 +372,17 @@ class BeliefTreePlanner {
     return Semantics::improvable(problem_.model, node.data.belief, node.value.value);
   }
 
-  bool any_improvable() const {
+  /// A node the Explore step may pick: improvable, and not stuck (`StuckAwareDynamics`).
+  bool expandable(NodeId n) const {
+    if constexpr (StuckAwareDynamics<D>) {
+      if (problem_.dynamics.stuck(tree_.node(n).data.x, params_.dt)) return false;
+    }
+    return improvable(n);
+  }
+
+  bool any_expandable() const {
     for (NodeId n = 0; n < tree_.num_nodes(); ++n)
-      if (improvable(n)) return true;
+      if (expandable(n)) return true;
     return false;
   }
 
@@ -418,7 +426,7 @@ class BeliefTreePlanner {
     tree_.backup(a);
     // New nodes join the subtree being grown; a guard starts a new mode.
     for (auto c = first; c < tree_.num_nodes(); ++c) {
-      if (!improvable(c)) continue;
+      if (!expandable(c)) continue;
       const std::uint32_t m = mode(tree_.node(c).data.belief, occupancy);
       expander_.add(c, x, m);
       expander_.activate(m);
