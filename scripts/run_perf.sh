@@ -87,7 +87,7 @@ import sys
 
 out, names = sys.argv[1], sys.argv[2:]
 headline = re.compile(
-    r"(share|per_s|per_node|ns_per|(^|_)ratio$|median|value|seconds|cpu_s|wall_s|expansions$|nodes$"
+    r"(share|per_s|per_node|ns_per|(^|_)ratio(_exact_nn)?$|median|value|seconds|cpu_s|wall_s|expansions$|nodes$"
     r"|integration_steps|speedup|memory_bytes$)")
 skip = re.compile(r"(^|\.)(runs|sink|target_[a-z_]*)(\.|$)")
 identity = ("env", "part", "sites", "max_nodes", "at_nodes", "points", "iterations")
