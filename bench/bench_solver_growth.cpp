@@ -14,7 +14,8 @@
 //                 least 3 iterations and until 1.1 N nodes), then the nearest-neighbour sweep
 //                 over the tree's states (SpatialIndex vs linear scan, 1e3 .. 1e6 points).
 //                 At the end of each window, the cost of one UCB-ST selection on the tree
-//                 (subtree nodes, actions walked by UcbSt::choose, CPU time of the walk).
+//                 (subtree nodes, actions walked by UcbSt::choose, CPU time of the walk, and
+//                 of UcbSt::select with its cached action arrays).
 //   --part all    both (default).
 //
 // The nearest-neighbour sweep pools every node of the tree (all beliefs) into one index; the
@@ -55,8 +56,9 @@ nlohmann::ordered_json action_fan_out(const Solver& solver) {
 
 /// The work of one UCB-ST selection on the current tree, without changing its counts: the
 /// subtree `UcbSt::select` would pick now (same `choose`, visits not incremented), the number
-/// of nodes in it, the actions `choose` walks over, and the CPU time of the walk (median of 5;
-/// warm caches, so a lower bound of the in-solver cost, where expansions evict the tree).
+/// of nodes in it, the actions `choose` walks over, and the CPU time of the list walk (median
+/// of 5; warm caches, so a lower bound of the in-solver cost, where expansions evict the
+/// tree); then `select_cached_us`, the same selection as the solver makes it (cached arrays).
 template <class Solver>
 nlohmann::ordered_json selection_cost(const Solver& solver) {
   const auto& tree = solver.tree();
@@ -86,9 +88,24 @@ nlohmann::ordered_json selection_cost(const Solver& solver) {
     walk(false);
     times.push_back(cpu_seconds() - t0);
   }
+  // What the solver runs: UcbSt::select with its per-node action arrays, on a copy of the
+  // tree (select counts visits). The first call builds the arrays, as the solver's own
+  // instance has already done; the next five are timed.
+  auto copy = tree;
+  sabpi::UcbSt ucb;
+  std::vector<sabpi::NodeId> out;
+  ucb.select(copy, 0, c, out);
+  std::vector<double> cached;
+  for (int rep = 0; rep < 5; ++rep) {
+    out.clear();
+    const double t0 = cpu_seconds();
+    ucb.select(copy, 0, c, out);
+    cached.push_back(cpu_seconds() - t0);
+  }
   return {{"subtree_nodes", nodes},
           {"actions_walked", walked},
-          {"selection_us", 1e6 * sabpi::bench::median(times)}};
+          {"selection_us", 1e6 * sabpi::bench::median(times)},
+          {"select_cached_us", 1e6 * sabpi::bench::median(cached)}};
 }
 
 template <class Solver>
