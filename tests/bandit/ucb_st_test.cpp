@@ -238,7 +238,8 @@ TEST_SUITE("bandit") {
         ++checked;
       }
       CHECK(checked == 400);
-      CHECK(ucb.memory_bytes() > 0);  // the root's array exists
+      // The root's array exists and is counted: at least one id per arm.
+      CHECK(ucb.memory_bytes() >= tree.num_actions() * sizeof(ActionId));
       // A new, smaller tree: the arrays are dropped, and choices stay right.
       Tree small;
       const NodeId r = small.add_root(0, {0, 0});

@@ -72,15 +72,17 @@ class UcbSt {
   /// Forgets the cached action arrays.
   void clear() {
     arms_.clear();
+    array_bytes_ = 0;
     actions_seen_ = 0;
   }
 
-  /// Bytes held by the cached action arrays (about, for the map's own nodes).
+  /// Bytes held by the cached action arrays (about, for the map's own nodes). O(1): a solver
+  /// asks every iteration.
   std::size_t memory_bytes() const {
-    std::size_t bytes = stack_.capacity() * sizeof(NodeId);
-    for (const auto& [n, ids] : arms_)
-      bytes += ids.capacity() * sizeof(ActionId) + sizeof(n) + sizeof(ids) + 2 * sizeof(void*);
-    return bytes;
+    constexpr std::size_t per_entry =
+        sizeof(NodeId) + sizeof(std::vector<ActionId>) + 2 * sizeof(void*);
+    return stack_.capacity() * sizeof(NodeId) + array_bytes_ + arms_.size() * per_entry +
+           arms_.bucket_count() * sizeof(void*);
   }
 
  private:
@@ -145,17 +147,20 @@ class UcbSt {
         for (ActionId b = node.first_action; b != no_id; b = tree.action(b).next_sibling)
           ids.push_back(b);
         std::reverse(ids.begin(), ids.end());
+        array_bytes_ += ids.capacity() * sizeof(ActionId);
       }
       return pick.best;
     }
     std::vector<ActionId>& ids = it->second;
     // New actions sit at the head of the list, newer (larger ids) than every cached one.
     const std::size_t old_size = ids.size();
+    const std::size_t old_capacity = ids.capacity();
     const ActionId newest_cached = ids.back();
     for (ActionId a = node.first_action; a != no_id && a > newest_cached;
          a = tree.action(a).next_sibling)
       ids.push_back(a);
     std::reverse(ids.begin() + static_cast<std::ptrdiff_t>(old_size), ids.end());
+    array_bytes_ += (ids.capacity() - old_capacity) * sizeof(ActionId);
     Chooser<Tree> pick(tree, node, c);
     // Newest first, as the list; the prefetch distance hides the misses behind the scoring.
     constexpr std::size_t ahead = 8;
@@ -171,6 +176,7 @@ class UcbSt {
 
   std::vector<NodeId> stack_;
   std::unordered_map<NodeId, std::vector<ActionId>> arms_;
+  std::size_t array_bytes_ = 0;  ///< the arrays' capacities, in bytes
   std::size_t actions_seen_ = 0;
 };
 
