@@ -4,6 +4,7 @@
 #include <sabpi/belief/po_hmm.hpp>
 #include <sabpi/benchmarks/door_key.hpp>
 #include <sabpi/concepts/concepts.hpp>
+#include <sabpi/dynamics/fuel_car.hpp>
 #include <sabpi/dynamics/integrated.hpp>
 #include <sabpi/dynamics/single_integrator.hpp>
 #include <sabpi/dynamics/with_obstacles.hpp>
@@ -250,3 +251,15 @@ static_assert(!CanSolve<DoorKey, const HandModel>);
 static_assert(!CanSolve<DoorKey, HandModel, NoDuration>);
 static_assert(!CanSolve<DoorKey, HandModel, DoorKeySampler, DefaultOnlyExpander>);
 static_assert(!CanSolve<NoControlBox, HandModel>);
+
+// StuckAwareDynamics: FuelCar says when its tank cannot pay for a step; Integrated and
+// WithObstacles forward it, and models without a stuck test do not grow one.
+namespace stuck_aware {
+using Fuel = sabpi::Integrated<sabpi::FuelCar>;
+struct Anywhere {
+  bool operator()(const sabpi::FuelCar::State&) const { return true; }
+};
+static_assert(sabpi::StuckAwareDynamics<Fuel>);
+static_assert(sabpi::StuckAwareDynamics<sabpi::WithObstacles<Fuel, Anywhere>>);
+static_assert(!sabpi::StuckAwareDynamics<sabpi::Integrated<sabpi::SingleIntegrator<2>>>);
+}  // namespace stuck_aware
