@@ -127,6 +127,25 @@ concept Expander = Dynamics<D> && std::constructible_from<E, const D&> &&
   { e.last_was_local() } -> std::convertible_to<bool>;
 };
 
+/// \brief An `Expander` that grows whole branches of the policy tree: optional, SaBPI uses it
+/// to make expansion complete per branch.
+///
+/// A branch is the part of the belief tree below one observation outcome (or the root) and
+/// above the next observations; it is named by the node id of that outcome. Must provide:
+/// `add(id, x, mode, branch)` (a node joins its mode and its branch for good),
+/// `activate_branch(branch)` (every node of the branch may be picked until the next
+/// `clear()`, and their modes are active) and `branch_active(branch)`.
+/// The compiler cannot check: that every node of an active branch keeps a positive
+/// probability of being picked (the convergence argument of docs/semantics.md rests on it).
+/// Satisfied by: `RrtExpander<D>`.
+template <class E, class D>
+concept BranchAwareExpander =
+    Dynamics<D> && requires(E& e, const E& ce, const typename D::State& x, std::uint32_t id) {
+  e.add(id, x, id, id);
+  e.activate_branch(id);
+  { ce.branch_active(id) } -> std::convertible_to<bool>;
+};
+
 /// A belief over (automaton state, environment state) with memory bits, interned by a
 /// `BeliefModel`: equal beliefs share one id, so a flow step copies nothing.
 using BeliefId = std::uint32_t;

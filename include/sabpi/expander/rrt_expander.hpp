@@ -27,121 +27,204 @@ struct DynamicsMetric {
   }
 };
 
-/// \brief One RRT per discrete mode of the hybrid belief space, grown where the selected
-/// policy subtree reaches.
+/// \brief One RRT per discrete mode of the hybrid belief space and one per branch of the
+/// policy tree, grown where the selected policy subtree reaches.
 ///
-/// A mode is a discrete state of the hybrid belief space: one belief and one set of
-/// occupied regions. Each mode keeps its own spatial index across iterations; an iteration
-/// activates the modes its policy subtree reaches, and `select` picks an active mode
-/// uniformly, samples a state and returns that mode's node nearest to it.
+/// A mode is a discrete state of the hybrid belief space: one belief and one set of occupied
+/// regions. A branch is the part of the belief tree below one observation outcome (or below
+/// the root) and above the next observations: the nodes whose nearest ancestor, themselves
+/// included, that is an outcome of a multi-outcome action (or the root) is the branch's root.
+/// Every node joins two persistent spatial indices: its mode's, shared by every path that
+/// reaches that discrete state, and its (mode, branch) tree. An iteration activates the modes
+/// and the branches that the selected policy subtree reaches (`activate`, `activate_branch`);
+/// `select` then takes, with probability 1/2 each,
+/// - a *branch* pick: an active branch tree uniformly, then its node nearest to a sampled
+///   state (one pick in `uniform_pick_period` takes a uniformly random node of it instead);
+/// - a *shared* pick: an active mode uniformly, then its node nearest to a sampled state.
 ///
-/// Why per mode: the Voronoi bias of RRT only means something among nodes that differ in
-/// the continuous state alone. Pooled across beliefs, a young branch (after the correct key
-/// was observed, say) would lose every nearest-neighbour contest to the old branch's nodes
-/// spread over the workspace and never grow; and grown only from the one chain the subtree
-/// selects, a mode would restart its tree every iteration (docs/semantics.md). Any node of
-/// a mode is a valid start for the rest of the task from that discrete state, whatever path
-/// led to it, so its value reaches the root through its own ancestors. A policy needs
-/// every branch solved along one path, though, so a mode also keeps, for the current
-/// iteration only, the nodes it has in the selected subtree and their new descendants
-/// (`add_local`); half of the selections in a mode search those.
+/// Why both. A policy needs every branch below an observation solved along its own path, so
+/// each branch of the selected subtree must grow as one RRT of its own, from all its nodes,
+/// whichever of its actions UCB-ST happens to choose (at a zero-valued node UCB-ST takes the
+/// newest arm, so the chain it selects changes every iteration; growing only that chain
+/// restarts the branch's tree each time). The shared picks let a discrete state grow from
+/// every path that reached it: the Voronoi bias of RRT only means something among nodes that
+/// differ in the continuous state alone, and any node of a mode is a valid start for the rest
+/// of the task from that discrete state, so its value reaches the root through its own
+/// ancestors (docs/semantics.md). Without the shared picks a young branch explores slowly;
+/// without the branch picks, two sibling branches are never solved under one observation.
 template <Dynamics D>
 class RrtExpander {
  public:
   using State = typename D::State;
   using Index = SpatialIndex<State, DynamicsMetric<D>>;
 
-  /// Every mode's index gets `index` (`SaBPI` passes `SolverParams::nn_approximation` in it).
+  /// One branch pick in this many takes a uniformly random node of the branch tree instead of
+  /// the nearest one: every node of an active tree then keeps a positive probability of being
+  /// picked, whatever the metric, the sampling box and the approximate search do to its
+  /// Voronoi cell (docs/semantics.md, "Why SaBPI converges").
+  static constexpr std::uint32_t uniform_pick_period = 16;
+
+  /// Every index gets `index` (`SaBPI` passes `SolverParams::nn_approximation` in it).
   explicit RrtExpander(const D& dynamics, SpatialIndexParams index = {})
       : metric_{&dynamics}, index_params_(index) {}
 
-  /// Forgets every mode (a new solve).
+  /// Forgets every mode and branch (a new solve).
   void reset() {
     modes_.clear();
     slot_of_mode_.clear();
-    active_.clear();
+    trees_.clear();
+    tree_of_.clear();
+    branches_.clear();
+    active_modes_.clear();
+    active_trees_.clear();
+    active_branches_.clear();
     size_ = 0;
   }
 
-  /// Deactivates every mode and forgets the subtree's nodes (a new subtree is selected).
+  /// Deactivates every mode and branch (a new subtree is selected).
   void clear() {
-    for (std::uint32_t s : active_) {
-      modes_[s].active = false;
-      modes_[s].local.clear();
-    }
-    active_.clear();
+    for (std::uint32_t s : active_modes_) modes_[s].active = false;
+    for (std::uint32_t b : active_branches_) branches_[b].active = false;
+    active_modes_.clear();
+    active_trees_.clear();
+    active_branches_.clear();
     size_ = 0;
   }
 
-  /// Makes `mode` one the next selections may grow.
-  void activate(std::uint32_t mode) {
-    const std::uint32_t s = slot(mode);
-    if (modes_[s].active) return;
-    modes_[s].active = true;
-    active_.push_back(s);
-    size_ += modes_[s].index.size();
+  /// Makes `mode` one the next shared picks may grow.
+  void activate(std::uint32_t mode) { activate_slot(mode_slot(mode)); }
+
+  /// Makes every tree of `branch` one the next branch picks may grow (and their modes active).
+  void activate_branch(std::uint32_t branch) {
+    Branch& b = branch_slot(branch);
+    if (b.active) return;
+    b.active = true;
+    active_branches_.push_back(branch);
+    for (std::uint32_t t : b.trees) {
+      active_trees_.push_back(t);
+      activate_slot(trees_[t].mode);
+    }
   }
 
-  /// A node of `mode` at state x joins that mode's tree for good.
+  /// Whether `branch` was activated since the last `clear`.
+  bool branch_active(std::uint32_t branch) const {
+    const auto it = branches_.find(branch);
+    return it != branches_.end() && it->second.active;
+  }
+
+  /// A node of `mode` at state x joins that mode's index for good (no branch: for planners
+  /// without policy selection, which never activate one).
   void add(std::uint32_t id, const State& x, std::uint32_t mode) {
-    const std::uint32_t s = slot(mode);
-    Mode& m = modes_[s];
-    m.index.insert(x, id);
-    if (m.active) ++size_;
+    const std::uint32_t s = mode_slot(mode);
+    modes_[s].index.insert(x, id);
+    if (modes_[s].active) ++size_;
   }
 
-  /// A node of `mode` that is in the selected subtree (or descends from one that is during
-  /// this iteration); it should also have been `add`ed.
-  void add_local(std::uint32_t id, const State& x, std::uint32_t mode) {
-    modes_[slot(mode)].local.insert(x, id);
+  /// A node of `mode` and `branch` at state x joins the mode's index and the (mode, branch)
+  /// tree for good; the tree is active at once when its branch is.
+  void add(std::uint32_t id, const State& x, std::uint32_t mode, std::uint32_t branch) {
+    add(id, x, mode);
+    const std::uint32_t s = mode_slot(mode);
+    const auto [it, fresh] = tree_of_.try_emplace(tree_key(s, branch),
+                                                   static_cast<std::uint32_t>(trees_.size()));
+    if (fresh) {
+      trees_.push_back({Index(metric_, index_params_), s});
+      Branch& b = branch_slot(branch);
+      b.trees.push_back(it->second);
+      if (b.active) {
+        active_trees_.push_back(it->second);
+        activate_slot(s);
+      }
+    }
+    trees_[it->second].index.insert(x, id);
   }
 
-  /// Whether the last `select` searched the subtree's own nodes.
+  /// Part of the `Expander` contract; the branch trees make it unnecessary here.
+  void add_local(std::uint32_t, const State&, std::uint32_t) {}
+
+  /// Whether the last `select` was a branch pick.
   bool last_was_local() const { return last_local_; }
 
-  /// Number of nodes in the active modes.
+  /// Number of nodes in the active modes (every node of an active branch tree is among them).
   std::size_t size() const { return size_; }
 
-  /// Bytes held by the modes' indices.
+  /// Number of (mode, branch) trees.
+  std::size_t num_branch_trees() const { return trees_.size(); }
+
+  /// Bytes held by the indices and their maps.
   std::size_t memory_bytes() const {
-    std::size_t bytes =
-        modes_.capacity() * sizeof(Mode) + active_.capacity() * sizeof(std::uint32_t);
-    for (const Mode& m : modes_) bytes += m.index.memory_bytes() + m.local.memory_bytes();
-    return bytes + slot_of_mode_.size() * 3 * sizeof(std::uint64_t);  // about, for the map
+    std::size_t bytes = modes_.capacity() * sizeof(Mode) + trees_.capacity() * sizeof(Tree) +
+                        (active_modes_.capacity() + active_trees_.capacity() +
+                         active_branches_.capacity()) *
+                            sizeof(std::uint32_t);
+    for (const Mode& m : modes_) bytes += m.index.memory_bytes();
+    for (const Tree& t : trees_) bytes += t.index.memory_bytes();
+    for (const auto& [id, b] : branches_) bytes += b.trees.capacity() * sizeof(std::uint32_t);
+    constexpr std::size_t map_entry = 4 * sizeof(void*);  // about, for a hash map's node
+    return bytes + (slot_of_mode_.size() + tree_of_.size()) * map_entry +
+           branches_.size() * (map_entry + sizeof(Branch));
   }
 
   template <class S>
   std::uint32_t select(Rng& rng, S& sampler) {
+    last_local_ = !active_trees_.empty() && (rng() >> 63) != 0;
+    if (last_local_) {
+      const Tree& t = trees_[active_trees_[pick(rng, active_trees_.size())]];
+      if (rng.below(uniform_pick_period) == 0) return t.index.id_at(rng.below(t.index.size()));
+      return t.index.nearest(sampler.sample_state(rng));
+    }
     // Uniform over the active modes that hold a node.
     std::uint32_t s;
     do {
-      s = active_[active_.size() > 1 ? rng.below(active_.size()) : 0];
+      s = active_modes_[pick(rng, active_modes_.size())];
     } while (modes_[s].index.empty());
-    const Mode& m = modes_[s];
-    const State target = sampler.sample_state(rng);
-    last_local_ = !m.local.empty() && (rng() >> 63) != 0;
-    return last_local_ ? m.local.nearest(target) : m.index.nearest(target);
+    return modes_[s].index.nearest(sampler.sample_state(rng));
   }
 
  private:
   struct Mode {
     Index index;  ///< every node of the mode, under its tree node id
-    Index local;  ///< this iteration's subtree nodes of the mode
+    bool active = false;
+  };
+  struct Tree {
+    Index index;         ///< the nodes of one branch in one mode
+    std::uint32_t mode;  ///< the mode's slot
+  };
+  struct Branch {
+    std::vector<std::uint32_t> trees;  ///< its (mode, branch) trees, in creation order
     bool active = false;
   };
 
-  std::uint32_t slot(std::uint32_t mode) {
+  static std::size_t pick(Rng& rng, std::size_t n) { return n > 1 ? rng.below(n) : 0; }
+  static std::uint64_t tree_key(std::uint32_t mode_slot, std::uint32_t branch) {
+    return (std::uint64_t{mode_slot} << 32) | branch;
+  }
+
+  std::uint32_t mode_slot(std::uint32_t mode) {
     auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
-    if (fresh)
-      modes_.push_back({Index(metric_, index_params_), Index(metric_, index_params_), false});
+    if (fresh) modes_.push_back({Index(metric_, index_params_), false});
     return it->second;
+  }
+
+  Branch& branch_slot(std::uint32_t branch) { return branches_[branch]; }
+
+  void activate_slot(std::uint32_t s) {
+    if (modes_[s].active) return;
+    modes_[s].active = true;
+    active_modes_.push_back(s);
+    size_ += modes_[s].index.size();
   }
 
   DynamicsMetric<D> metric_;
   SpatialIndexParams index_params_;
   std::vector<Mode> modes_;
   std::unordered_map<std::uint32_t, std::uint32_t> slot_of_mode_;
-  std::vector<std::uint32_t> active_;
+  std::vector<Tree> trees_;
+  std::unordered_map<std::uint64_t, std::uint32_t> tree_of_;
+  std::unordered_map<std::uint32_t, Branch> branches_;
+  std::vector<std::uint32_t> active_modes_;
+  std::vector<std::uint32_t> active_trees_;
+  std::vector<std::uint32_t> active_branches_;
   std::size_t size_ = 0;
   bool last_local_ = false;
 };

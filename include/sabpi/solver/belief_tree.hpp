@@ -24,6 +24,7 @@ struct Statistics {
   std::uint64_t non_finite = 0;         ///< propagations discarded for NaN/Inf dynamics
   std::uint64_t truncated = 0;          ///< propagations stopped early by an invalid state
   std::uint64_t skipped = 0;            ///< selected nodes that had meanwhile reached value 1
+  std::uint64_t replays = 0;            ///< Explore steps that replayed a witness (SaBPI)
   std::uint64_t integration_steps = 0;  ///< calls to the dynamics' step
   std::size_t nodes = 0;
   std::size_t actions = 0;

@@ -43,6 +43,10 @@ struct SolverParams {
   /// sample than the nearest one (0: exact). The approximate search is 1.5 to 2.5 times faster
   /// and measured no worse per second (docs/performance.md); values stay exact either way.
   double nn_approximation = 1.0;
+  /// In [0, 1]: the share of Explore steps that, when the picked node's discrete mode holds a
+  /// node with a better continuation (a witness), replay that witness's controls from the
+  /// picked node instead of a random control (docs/semantics.md, "Replaying witnesses").
+  double replay = 0.25;
 
   /// Throws ValidationError naming the field.
   void validate() const {
@@ -53,6 +57,7 @@ struct SolverParams {
                     "must be >= dt = " + detail::to_text(dt));
     detail::require(std::isfinite(nn_approximation) && nn_approximation >= 0,
                     "params.nn_approximation", nn_approximation, "must be finite and >= 0");
+    detail::require(replay >= 0 && replay <= 1, "params.replay", replay, "must lie in [0, 1]");
   }
 };
 
@@ -239,7 +244,15 @@ class BeliefTreePlanner {
     const RegionMask occ0 = problem_.model.occupancy(x0);
     tree_.add_root({x0, occ0, b0, 0}, Semantics::leaf(problem_.model, b0));
     expander_.reset();
-    if (expandable(0)) expander_.add(0, x0, mode(b0, occ0));
+    branch_of_.assign(1, 0);  // the root is the first branch
+    witnesses_.clear();
+    witness_.assign(1, false);
+    if (expandable(0)) {
+      if constexpr (BranchAwareExpander<E, D> && Selection::bandit)
+        expander_.add(0, x0, mode(b0, occ0), 0);
+      else
+        expander_.add(0, x0, mode(b0, occ0));
+    }
     refresh_value();
   }
 
@@ -299,7 +312,9 @@ class BeliefTreePlanner {
   std::size_t memory_bytes() const {
     std::size_t bytes = tree_.memory_bytes() + problem_.model.memory_bytes() + ucb_.memory_bytes();
     if constexpr (requires { expander_.memory_bytes(); }) bytes += expander_.memory_bytes();
-    return bytes;
+    for (const auto& w : witnesses_) bytes += w.memory_bytes();
+    return bytes + branch_of_.capacity() * sizeof(NodeId) + witness_.capacity() / 8 +
+           witnesses_.capacity() * sizeof(WitnessIndex);
   }
 
   const Tree& tree() const { return tree_; }
@@ -327,7 +342,14 @@ class BeliefTreePlanner {
           const auto& d = tree_.node(n).data;
           const std::uint32_t m = mode(d.belief, d.occupancy);
           expander_.activate(m);
-          expander_.add_local(n, d.x, m);
+          if constexpr (BranchAwareExpander<E, D>) {
+            // The whole branch grows, not just the chain UCB-ST chose in it; a branch whose
+            // root can no longer improve is done.
+            const NodeId b = branch_of_[n];
+            if (!expander_.branch_active(b) && improvable(b)) expander_.activate_branch(b);
+          } else {
+            expander_.add_local(n, d.x, m);
+          }
         }
     } else {
       expander_.activate(0);  // one mode: every node that can improve
@@ -387,7 +409,8 @@ class BeliefTreePlanner {
   }
 
   /// Algorithm 3: pick a node, sample (u, t), propagate until the first guard, add the
-  /// action with one child per outcome, back the values up.
+  /// action with one child per outcome, back the values up. A share `params.replay` of the
+  /// picks whose mode holds a better witness replays the witness's controls instead.
   void explore_once() {
     const NodeId n = expander_.select(rng_, sampler_);
     const bool local = expander_.last_was_local();
@@ -395,15 +418,24 @@ class BeliefTreePlanner {
       ++stats_.skipped;
       return;
     }
+    if constexpr (Selection::bandit) {
+      if (params_.replay > 0 && rng_.uniform01() < params_.replay && replay(n, local))
+        return;
+    }
     const Control u = sampler_.sample_control(rng_);
     const double t = sampler_.sample_duration(rng_, params_.t_prop);
-    const std::uint32_t max_steps = steps_for(t, params_.dt);
+    extend(n, u, steps_for(t, params_.dt), local);
+  }
 
+  /// Holds u from node n for up to max_steps, adds the action and its outcomes, backs up,
+  /// and files the new nodes with the expander. Returns the action, or no_id when the
+  /// propagation was discarded.
+  ActionId extend(NodeId n, const Control& u, std::uint32_t max_steps, bool local) {
     const BeliefNode<State> from = tree_.node(n).data;
     auto& model = problem_.model;
     const auto [x, occupancy, observations, steps] =
         propagate(problem_.dynamics, model, from, u, max_steps, params_.dt, stats_);
-    if (steps == 0) return;
+    if (steps == 0) return no_id;
     ++stats_.expansions;
 
     BeliefId b = from.belief;
@@ -424,15 +456,98 @@ class BeliefTreePlanner {
       tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, Semantics::leaf(model, b));
     }
     tree_.backup(a);
-    // New nodes join the subtree being grown; a guard starts a new mode.
+    if constexpr (Selection::bandit) {
+      witness_.resize(tree_.num_nodes(), false);
+      if (tree_.node(n).best == a) record_witnesses(n);
+    }
+    // New nodes join the subtree being grown; a guard starts a new mode, an observation with
+    // several outcomes a new branch per outcome, active when its parent's branch is.
+    const bool branches = tree_.num_nodes() - first > 1;
     for (auto c = first; c < tree_.num_nodes(); ++c) {
+      if constexpr (BranchAwareExpander<E, D>) branch_of_.push_back(branches ? c : branch_of_[n]);
       if (!expandable(c)) continue;
       const std::uint32_t m = mode(tree_.node(c).data.belief, occupancy);
-      expander_.add(c, x, m);
       expander_.activate(m);
-      if (local) expander_.add_local(c, x, m);
+      if constexpr (BranchAwareExpander<E, D>) {
+        if constexpr (Selection::bandit) {
+          expander_.add(c, x, m, branch_of_[c]);
+          if (branches && expander_.branch_active(branch_of_[n])) expander_.activate_branch(c);
+        } else {
+          expander_.add(c, x, m);
+        }
+      } else {
+        expander_.add(c, x, m);
+        if (local) expander_.add_local(c, x, m);
+      }
+    }
+    return a;
+  }
+
+  /// The mode of node n.
+  std::uint32_t mode_of(NodeId n) {
+    const auto& d = tree_.node(n).data;
+    return mode(d.belief, d.occupancy);
+  }
+
+  /// A witness of mode m: a node of m whose best action leads to more success than it holds
+  /// itself. Files n and its ancestors that have become witnesses, up to the first one filed
+  /// before. A mode's witnesses are what other paths into the same discrete state replay.
+  void record_witnesses(NodeId n) {
+    const auto& model = problem_.model;
+    for (;;) {
+      if (witness_[n]) return;
+      const auto& node = tree_.node(n);
+      if (node.best != no_id &&
+          node.value.value > Semantics::leaf(model, node.data.belief).value + 1e-12) {
+        witness_[n] = true;
+        const std::uint32_t m = mode_of(n);
+        while (witnesses_.size() <= m) witnesses_.emplace_back(WitnessIndex(metric_));
+        witnesses_[m].insert(node.data.x, n);
+      }
+      if (node.parent == no_id) return;
+      n = tree_.action(node.parent).parent;
     }
   }
+
+  /// The witness of n's mode nearest to n, if it holds more than n; else no_id.
+  NodeId better_witness(NodeId n) {
+    const std::uint32_t m = mode_of(n);
+    if (m >= witnesses_.size() || witnesses_[m].empty()) return no_id;
+    const NodeId z = witnesses_[m].nearest(tree_.node(n).data.x);
+    return tree_.node(z).value.value > tree_.node(n).value.value + 1e-12 ? z : no_id;
+  }
+
+  /// Replays from n the controls along the best actions of a better witness of n's mode, one
+  /// action per step, as long as each step lands in the mode the witness's step reached (else
+  /// the nearest better witness of the new mode takes over), up to `max_replay_steps`; stops at
+  /// an observation (its outcomes are branches, each replayed on its own later) and where no
+  /// better witness is left. Sound as any Explore step: each replayed action is propagated
+  /// and valued exactly. Returns false when n's mode has no better witness.
+  bool replay(NodeId n, bool local) {
+    NodeId z = better_witness(n);
+    if (z == no_id) return false;
+    ++stats_.replays;
+    for (std::uint32_t i = 0; i < max_replay_steps && tree_.num_nodes() < node_cap_; ++i) {
+      const ActionId best = tree_.node(z).best;
+      if (best == no_id) return true;
+      const Control u = tree_.action(best).data.u;
+      const std::uint32_t steps = tree_.action(best).data.steps;
+      const ActionId a = extend(n, u, steps, local);
+      if (a == no_id) return true;
+      const auto [c0, c1] = tree_.children(a);
+      const auto [w0, w1] = tree_.children(best);
+      if (c1 - c0 != 1 || w1 - w0 != 1 || !expandable(c0)) return true;
+      n = c0;
+      z = mode_of(c0) == mode_of(w0) && tree_.node(w0).value.value > tree_.node(c0).value.value
+              ? w0
+              : better_witness(c0);
+      if (z == no_id) return true;
+    }
+    return true;
+  }
+
+  /// The longest replay of one Explore step, in actions.
+  static constexpr std::uint32_t max_replay_steps = 64;
 
   Problem<D, M> problem_;
   SolverParams params_;
@@ -443,7 +558,14 @@ class BeliefTreePlanner {
   UcbSt ucb_;
   Statistics stats_;
   std::vector<NodeId> subtree_;
+  /// The branch of every node (branch-aware expanders): the node id of its nearest ancestor,
+  /// itself included, that is one outcome of several, or the root.
+  std::vector<NodeId> branch_of_;
   std::vector<ObservationOutcome> outcomes_;
+  using WitnessIndex = SpatialIndex<State, DynamicsMetric<D>>;
+  DynamicsMetric<D> metric_{&problem_.dynamics};
+  std::vector<WitnessIndex> witnesses_;  ///< per mode: its witnesses (`record_witnesses`)
+  std::vector<bool> witness_;            ///< per node: filed as a witness
   struct ModeKey {
     BeliefId belief;
     RegionMask occupancy;

@@ -185,6 +185,19 @@ class SpatialIndex {
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
   /// Whether no point is stored.
   [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
+  /// The id of the i-th stored point (i < size()), in an order fixed by the sequence of
+  /// inserts: a uniform i gives a uniformly random point. O(num_trees()).
+  [[nodiscard]] std::uint32_t id_at(std::size_t i) const noexcept {
+    assert(i < size_);
+    if constexpr (uses_tree) {
+      for (std::uint32_t t = 0; t < num_trees_; ++t) {
+        const auto& entries = trees_[t].entries;
+        if (i < entries.size()) return entries[i].id;
+        i -= entries.size();
+      }
+    }
+    return buffer_[i].id;
+  }
   /// The metric.
   [[nodiscard]] const Metric& metric() const noexcept { return metric_; }
   /// The runtime knobs.
