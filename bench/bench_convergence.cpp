@@ -6,7 +6,9 @@
 // that bound is attainable (Rock-Sample's paper prior: 0.84008, shown feasible by a hand-written
 // controller, docs/benchmarks.md). For Fork and Fire Detection the target is the oracle bound of
 // the trial's prior, which need not be attainable: the ratio value / bound is reported as well.
-// Each run stops at --iterations or --seconds (wall), or once the value reaches the target.
+// Each run stops at --iterations or --seconds, or once the value reaches the target. --clock cpu
+// counts the seconds in CPU time of the solving thread (the stop comes after the iteration
+// that crosses the budget): on a loaded machine that is the comparable figure.
 //
 // --mode solver (default): seeds 1..N are solver seeds on the problem's default prior.
 // --mode prior: seeds 1..N are prior seeds (`random_boolean_prior`, as `sabpi bench` draws
@@ -15,13 +17,14 @@
 // Usage: bench_convergence [--problems door-key,fork,rock-sample,fire-detection,gaps,
 //                           gaps-noisy,gaps-split,gaps-split-noisy]
 //                          [--seeds 60] [--first-seed 1] [--iterations 1000] [--seconds 60]
-//                          [--threshold 0.99] [--mode solver|prior] [--runs]
+//                          [--threshold 0.99] [--mode solver|prior] [--runs] [--clock wall|cpu]
 // Prints one JSON object per problem, one per line (with --runs, every seed's row too).
 
 #include <algorithm>
 #include <cstdint>
 #include <iostream>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -47,6 +50,7 @@ struct Settings {
   double threshold = 0.99;
   bool prior_mode = false;
   bool rows = false;
+  bool cpu_clock = false;  ///< --seconds and seconds-to-target in CPU seconds of the solver
 };
 
 /// `make(prior_seed)` builds the instance (prior_seed 0: the default prior); `optimum(problem)`
@@ -67,17 +71,23 @@ void measure(const std::string& name, Make make, Optimum optimum, const Settings
     sabpi::SaBPI<typename P::DynamicsType, typename P::ModelType> solver(make(prior_seed),
                                                                          {.seed = solver_seed});
     sabpi::Limits limits;
-    limits.seconds = s.seconds;
+    std::stop_source stop;
+    if (s.cpu_clock)
+      limits.stop = stop.get_token();
+    else
+      limits.seconds = s.seconds;
     limits.iterations = static_cast<std::uint64_t>(s.iterations);
     limits.target_value = target * s.threshold;
     const double c0 = sabpi::bench::cpu_seconds();
     std::optional<std::uint64_t> hit_iteration;
     std::optional<double> hit_seconds;
     const auto r = solver.solve(limits, [&](const sabpi::Progress& p) {
+      const double at = s.cpu_clock ? sabpi::bench::cpu_seconds() - c0 : p.seconds;
       if (!hit_iteration && p.value >= target * s.threshold - 1e-9) {
         hit_iteration = p.iteration;
-        hit_seconds = p.seconds;
+        hit_seconds = at;
       }
+      if (s.cpu_clock && at >= s.seconds) stop.request_stop();
     });
     if (!hit_iteration && r.value >= target * s.threshold - 1e-9) {  // reached at the start
       hit_iteration = 0;
@@ -125,6 +135,7 @@ void measure(const std::string& name, Make make, Optimum optimum, const Settings
                              {"threshold", s.threshold},
                              {"iteration_budget", s.iterations},
                              {"second_budget", s.seconds},
+                             {"clock", s.cpu_clock ? "cpu" : "wall"},
                              {"reached", reached},
                              {"fraction_reached", static_cast<double>(reached) / s.seeds},
                              {"median_iterations_to_target", sabpi::bench::median(iterations_to)},
@@ -169,6 +180,7 @@ int main(int argc, char** argv) {
     s.threshold = args.num("threshold", 0.99);
     s.prior_mode = args.str("mode", "solver") == "prior";
     s.rows = args.has("runs");
+    s.cpu_clock = args.str("clock", "wall") == "cpu";
     const auto wants = [&](const char* e) {
       return problems.find("," + std::string(e) + ",") != std::string::npos;
     };
