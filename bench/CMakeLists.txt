@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # bench/bench_<topic>.cpp -> executable bench_<topic> in <build>/bin, linked to Google Benchmark's
 # main; a file whose first line is `// sabpi-bench: main` provides its own main() instead.
 find_package(benchmark REQUIRED)

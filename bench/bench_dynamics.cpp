@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cost of one integration step, per model and integrator (items/s = steps/s).
 //
 // Each benchmark chains steps (x = step(x, u, dt)), so it measures latency, as propagation does.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // LTLf front end: translation time and minimal DFA size per pattern family as n grows, and the
 // throughput of ExplicitDfa::next on the planner's hot path (dense table and lazy cache).
 

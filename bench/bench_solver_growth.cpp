@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sabpi-bench: main
 // Growth (issue #7, item 4): SaBPI's expansions per second as the hidden state grows and as
 // the tree grows, and nearest-neighbour cost against the number of indexed states.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sabpi-bench: main
 // Memory per tree node (issue #7, item 3) on Rock-Sample: SaBPI grown to N nodes
 // (Limits::max_nodes), each N in a child process of its own (fork), so that its peak RSS is

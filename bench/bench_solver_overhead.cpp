@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sabpi-bench: main
 // Overhead against the limit (issue #7, item 2): the share of SaBPI's solve time spent in the
 // dynamics' step, on Fire Detection (quadcopter, RK4) and Rock-Sample (fuel car, RK4).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sabpi-bench: main
 // Quality per second (issue #7, item 5): SaBPI's value after 1, 2, 5 and 10 s on the four
 // benchmarks with the paper's priors, median over seeds, beside the oracle upper bound.

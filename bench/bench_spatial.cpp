@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Nearest-neighbour indices for the Explore step: SpatialIndex (Bentley-Saxe forest of k-d
 // trees) vs BruteForceIndex vs nanoflann's KDTreeSingleIndexDynamicAdaptor (Euclidean only).
 //

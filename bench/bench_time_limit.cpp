@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sabpi-bench: main
 // How far past `Limits::seconds` a time-limited solve returns: many SaBPI solves on each of the
 // four benchmark environments, and the distribution of the overshoot (wall time of `solve`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sabpi-bench: main
 // RRT growth on the same second-order car: sabpi's own planner (tree, RRT expander, spatial
 // index: the code SaBPI runs) with a one-state belief against OMPL's control::RRT.

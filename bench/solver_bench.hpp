@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the solver benchmarks (bench_solver_*.cpp) share: clocks, /proc/self/status, a
 // `--name value` argument reader, medians, and the nearest-neighbour sweep over a tree's states.

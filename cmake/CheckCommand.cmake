@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DCOMMAND=<exe> -DARGS=<arg;...> -DSTATUS=<n> -DREGEX=<regex> -P CheckCommand.cmake
 # Passes iff the command exits with STATUS and its stdout+stderr match the CMake regex REGEX.
 execute_process(COMMAND "${COMMAND}" ${ARGS} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out

@@ -1,6 +1,8 @@
+# SPDX-License-Identifier: MIT
 # cmake -DSOURCE_DIR=<repo> -DCLANG_FORMAT=<clang-format-14> [-DGIT=<git>] -P CheckFormat.cmake
 #
-# Fails if any C++ file (*.hpp, *.cpp, *.h) is not in the style of SOURCE_DIR/.clang-format.
+# Fails if any C++ file (*.hpp, *.cpp, *.h) is not in the style of SOURCE_DIR/.clang-format,
+# or if any source file lacks the SPDX licence line at its top (scripts/spdx.sh --check).
 # In a git work tree the files are the tracked ones (`git ls-files`); elsewhere (an exported
 # tarball) every such file outside build directories.
 include("${CMAKE_CURRENT_LIST_DIR}/ScriptHelpers.cmake")
@@ -78,10 +80,29 @@ foreach(_file IN LISTS _files)
   endif()
 endforeach()
 
+# The licence line: the script is the one list of what a source file is, shared with --fix.
+find_program(_bash NAMES bash)
+if(NOT _bash)
+  message(FATAL_ERROR "bash not found, so the SPDX lines could not be checked")
+endif()
+execute_process(
+  COMMAND "${_bash}" "${SOURCE_DIR}/scripts/spdx.sh" --check
+  RESULT_VARIABLE _spdx_rc
+  OUTPUT_VARIABLE _spdx_out
+  ERROR_VARIABLE _spdx_out)
+if(NOT _spdx_rc EQUAL 0)
+  message(SEND_ERROR "${_spdx_out}")
+else()
+  message(STATUS "${_spdx_out}")
+endif()
+
 if(_bad)
   list(LENGTH _bad _bad_count)
   string(REPLACE ";" "\n  " _bad_lines "${_bad}")
   message(FATAL_ERROR "${_bad_count} of ${_count} files are not in the .clang-format style "
                       "(fix: clang-format-14 -i <file>):\n  ${_bad_lines}")
+endif()
+if(NOT _spdx_rc EQUAL 0)
+  message(FATAL_ERROR "source files lack the SPDX line (fix: bash scripts/spdx.sh --fix)")
 endif()
 message(STATUS "all ${_count} C++ files are in the .clang-format style")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fails unless the first ```cpp block of README.md, and that of docs/getting-started.md (its
 # copy, "Ten lines"), is exactly the lines of examples/readme_sample.cpp between
 # "// README-BEGIN" and "// README-END".

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DCOMPILER=<c++> -DSOURCE=<file.cpp> -DFLAGS=<flag|flag|...> -P CompileFail.cmake
 #
 # A negative compile test: passes iff compiling SOURCE fails and the compiler's diagnostics match

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sabpi's variant of doctest 2.4.9's doctestAddTests.cmake, the script that
 # doctest_discover_tests() runs after each build of a test executable (see tests/CMakeLists.txt).
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DCXX=<clang++-14> -DSOURCES=<a.cpp|b.cpp> -DFLAGS=<flag|...> -DBINARY_DIR=<dir>
 #       -DNAME=<target> -DCORPUS=<dir> [-DREGRESSIONS=<dir>] [-DSECONDS=60] -P RunFuzz.cmake
 #

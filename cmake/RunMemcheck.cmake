@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DVALGRIND=<valgrind> -DCOMMAND=<exe> -DARGS=<arg|...> -DSTATUS=<n> -DWORKING_DIR=<dir>
 #       -P RunMemcheck.cmake
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake -DSOURCE_DIR=<repo> -DBINARY_DIR=<dir> -DGENERATOR=<gen> [-DMAKE_PROGRAM=<ninja>]
 #       [-DCXX=<c++>] -P RunSanitizers.cmake
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # When sabpi is add_subdirectory()'d, make a later find_package(sabpi) in the parent succeed on
 # the existing target instead of looking for (or failing to find) an installed copy.
 include(CMakePackageConfigHelpers)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The API reference: `cmake --build <build> --target docs` runs Doxygen over include/sabpi and
 # writes HTML to <build>/docs/html (never into the source tree). Any Doxygen warning fails the
 # run (WARN_AS_ERROR = FAIL_ON_WARNINGS); tests/quality's quality.doxygen runs the same

@@ -1,9 +1,11 @@
+# SPDX-License-Identifier: MIT
 # Install rules and the CMake/pkg-config package files. Included from the root CMakeLists.txt.
 #
 # Layout under the prefix (header-only, so everything is architecture independent):
 #   include/sabpi/...                       the headers (the FILE_SET of sabpi_headers)
 #   share/cmake/sabpi/sabpiConfig*.cmake    find_package(sabpi CONFIG)
 #   share/pkgconfig/sabpi.pc                pkg-config --cflags sabpi
+#   share/doc/sabpi/LICENSE                 the licence (MIT), which a copy must carry
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -43,3 +45,6 @@ else()
 endif()
 configure_file("${CMAKE_CURRENT_LIST_DIR}/sabpi.pc.in" "${PROJECT_BINARY_DIR}/sabpi.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/sabpi.pc" DESTINATION "${SABPI_INSTALL_PKGCONFIGDIR}")
+
+# The MIT licence asks that every copy carry the notice: the installed package does too.
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DOCDIR}")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Shared pieces for sabpi's own executables (tests, examples, benchmarks, the CLI).
 
 # The warning set every sabpi translation unit compiles with. Warnings are errors only in the

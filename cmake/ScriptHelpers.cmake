@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Helpers for sabpi's cmake -P scripts (the test drivers).
 
 # sabpi_require_vars(<var>...): fails unless each variable was given as -D<var>=...

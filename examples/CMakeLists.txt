@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # examples/<name>.cpp -> executable example_<name> in <build>/bin, and a test example.<name> that
 # runs it and passes iff it exits 0.
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Door-Key: find the correct one of three keys (perfect sensors), then the door.
 // Builds the benchmark, solves it with SaBPI for a fixed budget and seed, prints the value of
 // the policy found and checks it by Monte-Carlo execution. Exits 1 if the value is not sound:

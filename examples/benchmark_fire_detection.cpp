@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fire Detection: a quadcopter reports at exit A if one of three sites burns, else at B.
 // Builds the benchmark, solves it with SaBPI for a fixed budget and seed, prints the value of
 // the policy found and checks it by Monte-Carlo execution. Exits 1 if the value is not sound:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fork: a second-order car picks one of two passages, each blocked with P 0.5.
 // Builds the benchmark, solves it with SaBPI for a fixed budget and seed, prints the value of
 // the policy found and checks it by Monte-Carlo execution. Exits 1 if the value is not sound:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Continuous Rock-Sample: a car with half a tank of fuel looks at rocks, then samples a good one.
 // Builds the benchmark, solves it with SaBPI for a fixed budget and seed, prints the value of
 // the policy found and checks it by Monte-Carlo execution. Exits 1 if the value is not sound:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A hand-written automaton for Door-Key's task `(!door U correctkey) & F door`, used in place
 // of the DFA that sabpi compiles from the formula.
 //

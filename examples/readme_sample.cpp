@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The code block of README.md: the lines between the markers, verbatim. Built and run as a test
 // so that the README's sample always compiles and runs.
 // README-BEGIN

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // AndOrTree and UcbSt on their own, on a decision problem built by hand: no robot, no task.
 //
 // At the root you may stop (worth 0.2), play `safe` (worth 0.6 for sure) or `gamble`: a coin

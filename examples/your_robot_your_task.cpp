@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Your robot, your task: a unicycle at constant speed must deliver to the open lab. Lab A is
 // open iff the hidden boolean `a_open` holds (prior 0.5), lab B iff it does not; entering a
 // closed lab first fails. A beacon reports `a_open` correctly with probability 0.9, so the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The main demo, from a fresh machine: installs the Debian packages, builds the sabpi tool and
 # plans one benchmark problem (build/bin/sabpi plan).
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Prints a policy file (docs/policy-json.md) as an outline: each branch as the waypoints it
 drives through (one per control, position coordinates only), and at each observation the
 outcome, its probability and the branch's value. Standard library only.

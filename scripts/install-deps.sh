@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs the Debian packages sabpi needs. A quick no-op when everything is there.
 # Usage: scripts/install-deps.sh [--bench]   (--bench adds OMPL and nanoflann, the optional comparisons)
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The performance benchmarks of issue #7 (docs/performance.md), each run N times, then the
 # median and the spread (min..max, and (max - min) / median) of every headline number.
 #

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Median and quartiles of a `sabpi bench` CSV, per environment and algorithm, as a Markdown
 table (value, value / upper_bound, iterations). Standard library only.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The whole test suite, from a fresh machine: installs the Debian packages, builds build/ (Ninja,
 # Release) and runs every CTest test, quality gates included (header checks, format, consumer
 # projects, and the nested sanitizer build in build/sanitize). This is what CI runs (.ci/run).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The test tree. Conventions (docs/building.md), picked up without editing this file:
 #   tests/<component>/**/*_test.cpp  -> one doctest executable test_<component>, one CTest entry
 #                                       per TEST_CASE, named "<component>.<test case>"

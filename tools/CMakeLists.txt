@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The command-line tool: every tools/sabpi/*.cpp is compiled into <build>/bin/sabpi. A file adds a
 # subcommand by registering it (tools/sabpi/command_registry.hpp); nothing here changes.
 find_package(CLI11 2 REQUIRED)

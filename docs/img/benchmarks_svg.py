@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Draws docs/img/{door_key,fork,rock_sample}.svg from the geometry in
 include/sabpi/benchmarks/*.hpp (numbers copied by hand; re-run after changing them).
 Usage: python3 docs/img/benchmarks_svg.py  (writes next to this file)."""

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The umbrella header: `#include <sabpi/sabpi.hpp>` brings the whole library.

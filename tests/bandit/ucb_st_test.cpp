@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // UCB-ST on a hand-built AND/OR tree: the UCB1 scores worked by hand for several exploration
 // constants, untried arms, the tie-breaker, selection order and counts, and a deep chain.
 #include <sabpi/bandit/ucb_st.hpp>

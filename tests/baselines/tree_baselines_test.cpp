@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The RRT and SaBRS baselines grow the same belief tree: their reported values must be the
 // exact success probabilities of the policies they return.
 

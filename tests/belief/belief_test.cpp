@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The PO-HMM on the two-rock example, every number worked out by hand below: the Bayes
 // update, the DFA jump per environment state, acceptance and trap mass, repeated and joint
 // observations with their outcome codes, interning, validation, and sampling frequencies.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Declaring the problem's propositions to a PoHmm: by name through its constructor (bound to
 // the automaton the model holds), or as a `Propositions` bound beforehand, which the model
 // checks against its automaton's atoms.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The `sabpi bench` command on the real binary (docs/experiments.md): the CSV of a tiny grid,
 // the shared prior of a trial, shards merged back into the unsharded grid, usage errors, the
 // reproduction of a row by `sabpi plan`, and the SVG figures of `bench plot`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Fork and Rock-Sample benchmarks and the randomised prior: geometry and labels at
 // hand-picked states, the task automaton on them, and solver soundness against the
 // independent Monte-Carlo evaluator.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The `sabpi plan` and `sabpi ltlf` commands on the real binary: its JSON report, the Monte-Carlo
 // check of the reported value, usage errors (status 2), the policy file and --help.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // JsonWriter and write_policy_json (include/sabpi/io/), read back by an independent parser
 // (nlohmann::json). They live with the CLI tests because the CLI is their first user.
 #include <doctest/doctest.h>

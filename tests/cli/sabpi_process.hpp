@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Running the real `sabpi` binary from a doctest test: where it is, whether this build tree
 // has it, and a shell call that captures its output and exit status. Shared by tests/cli and

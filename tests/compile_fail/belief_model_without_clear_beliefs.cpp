@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // expect-error: satisf[a-z]* .*BeliefModel.*clear_beliefs
 // A belief model without `clear_beliefs()` (which every planner calls when a solve restarts)
 // is not a sabpi::BeliefModel: naming the problem on it fails at the constraint, and both

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // expect-error: satisf[a-z]* .*Automaton
 // A type without `next(q, letter)` is not an Automaton: a function constrained on the concept
 // rejects it, and both g++ and clang++ name the unsatisfied concept in the diagnostic.

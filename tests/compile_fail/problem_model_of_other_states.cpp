@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // expect-error: satisf[a-z]* .*BeliefModelFor
 // A belief model over 3-D states for a 2-D robot: the problem fails at BeliefModelFor,
 // instead of deep inside Eigen (a fixed-size conversion) or, for dynamic sizes, not at all.

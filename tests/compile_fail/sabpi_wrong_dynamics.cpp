@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // expect-error: satisf[a-z]* .*Dynamics
 // A robot type without `step(x, u, dt)` is not sabpi::Dynamics: naming the solver on it fails
 // at the constraint (g++ 12: "required for the satisfaction of 'Dynamics<D>'", clang++ 14:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // expect-error: satisf[a-z]* .*[^a-zA-Z]Sampler<.*constructible
 // A sampler with every sampling member but no `S(dynamics, lo, hi)` constructor is not a
 // sabpi::Sampler: the solver fails at its constraint, and both compilers say that the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <sabpi/concepts/concepts.hpp>
 #include <sabpi/dynamics/dynamics.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <sabpi/dynamics/dynamics.hpp>
 
 #include <doctest/doctest.h>

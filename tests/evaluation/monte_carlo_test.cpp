@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Monte-Carlo evaluation of a hand-built policy whose exact value is known: a 1-D robot
 // looks at a door (open with prior 0.3, perfect sensor) and goes through only if it is open,
 // so it succeeds with probability 0.3 exactly. Broken variants must show up as mismatches.

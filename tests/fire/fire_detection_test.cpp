@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fire Detection (include/sabpi/benchmarks/fire_detection.hpp, docs/fire_detection.md): the
 // problem validates, the labels and observation regions are where the documentation puts them,
 // a hover holds, solved policies agree with the Monte-Carlo evaluator, and the growth family

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The exit-status contract of the sabpi tool's command registry (tools/sabpi).
 #include <doctest/doctest.h>
 

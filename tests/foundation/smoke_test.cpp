@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The foundation's own check that a tests/<component>/ folder becomes a doctest executable, and
 // that the core vocabulary types and the Automaton concept behave as the design states.
 #include <doctest/doctest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer targets, one CTest test each: quality.fuzz.<target>, labelled `quality;fuzz`.
 #   tests/fuzz/<target>.cpp            LLVMFuzzerTestOneInput, compiled by clang++ 14 at test time
 #                                      (cmake/RunFuzz.cmake) with fuzzer+ASan+UBSan, -O1

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the files `sabpi bench merge` and `sabpi bench plot` read.
 //
 // Input: two CSV files separated by the first NUL byte. Both are parsed, merged, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the option strings of the `sabpi` tool.
 //
 // Input: NUL-separated arguments. They go (1) to `sabpi ltlf` through the tool's own registry

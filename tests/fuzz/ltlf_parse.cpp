@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the LTLf parser on arbitrary text, in both syntaxes.
 //
 // Properties: parse either returns a formula or throws ParseError (nothing else, no crash);

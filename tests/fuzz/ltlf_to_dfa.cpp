@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: formula -> DFA, checked against LTLf's semantics evaluated directly.
 //
 // Input: a formula (standard syntax) up to the first newline, then trace bytes. Formulas the

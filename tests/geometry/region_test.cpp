@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Regions: closed primitives, half-ball sides, the DNF algebra of `Region`, typed
 // compositions, predicates, and every ValidationError of the factories with its field().
 #include <sabpi/geometry/region.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The LTLf translation against MONA (the minimal-DFA engine behind LTLf2DFA and lydia) and
 // against LTLf's semantics evaluated directly: same language on non-empty traces, and the same
 // number of states as MONA's DFA once minimised for non-empty traces.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The MONA oracle of the LTLf tests: LTLf -> MONA's first-order logic over finite strings
 // (M2L-Str, the encoding of LTLf2DFA), one `mona` run per formula (batched in one shell), its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Test support: random LTLf formulas from a seed, and LTLf's semantics evaluated directly on a
 // finite trace (De Giacomo and Vardi 2013, Sec. 2), a second oracle independent of both the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The `sabpi` tool under Valgrind memcheck, one test per subcommand and per error path:
 # quality.memcheck.<case>, labelled `quality;memcheck`. A test passes iff the tool exits with
 # the expected status and Valgrind saw no memory error and no definite or indirect leak

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The three ways to consume sabpi, each a consumer project built and run by a test:
 #   package.find_package      install to a prefix, find_package(sabpi CONFIG), and pkg-config
 #   package.add_subdirectory  add_subdirectory() the source tree, then find_package() as well

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Consume the source tree with add_subdirectory(), then find_package() it too.
 include("${CMAKE_CURRENT_LIST_DIR}/common.cmake")
 sabpi_run("${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_LIST_DIR}/add_subdirectory" -B "${WORK_DIR}/consumer"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Helpers for the consumer-project drivers (cmake -P). Each driver starts in an empty WORK_DIR.
 include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/ScriptHelpers.cmake")
 sabpi_require_vars(SOURCE_DIR WORK_DIR GENERATOR CXX)

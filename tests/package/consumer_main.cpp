@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The program every consumer project of tests/package builds: it needs sabpi's headers, C++20
 // concepts and Eigen (sabpi's one usage requirement), and prints "sabpi consumer: ok".
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Install sabpi to a prefix, then consume it with find_package(sabpi CONFIG) and pkg-config.
 include("${CMAKE_CURRENT_LIST_DIR}/common.cmake")
 set(_prefix "${WORK_DIR}/prefix")
@@ -10,11 +11,20 @@ sabpi_run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/sabpi-build" ${G
 sabpi_run("${CMAKE_COMMAND}" --install "${WORK_DIR}/sabpi-build" --prefix "${_prefix}")
 foreach(_file include/sabpi/sabpi.hpp include/sabpi/concepts/concepts.hpp
               share/cmake/sabpi/sabpiConfig.cmake share/cmake/sabpi/sabpiConfigVersion.cmake
-              share/cmake/sabpi/sabpiTargets.cmake share/pkgconfig/sabpi.pc)
+              share/cmake/sabpi/sabpiTargets.cmake share/pkgconfig/sabpi.pc
+              share/doc/sabpi/LICENSE)
   if(NOT EXISTS "${_prefix}/${_file}")
     message(FATAL_ERROR "the install lacks ${_file}")
   endif()
 endforeach()
+file(READ "${_prefix}/share/doc/sabpi/LICENSE" _licence)
+if(NOT _licence MATCHES "^MIT License\n\nCopyright \\(c\\) 2026 the sabpi authors")
+  message(FATAL_ERROR "share/doc/sabpi/LICENSE is not the MIT licence of the sabpi authors")
+endif()
+file(STRINGS "${_prefix}/share/pkgconfig/sabpi.pc" _pc_licence REGEX "^License: ")
+if(NOT _pc_licence STREQUAL "License: MIT")
+  message(FATAL_ERROR "sabpi.pc says '${_pc_licence}', not 'License: MIT'")
+endif()
 
 # find_package: the consumer checks that it found this prefix and no other copy.
 sabpi_run("${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_LIST_DIR}/find_package" -B "${WORK_DIR}/consumer"

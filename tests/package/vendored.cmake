@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Vendor sabpi: copy include/ elsewhere and compile with plain `c++ -std=c++20 -I...`, no CMake.
 include("${CMAKE_CURRENT_LIST_DIR}/common.cmake")
 file(COPY "${SOURCE_DIR}/include" DESTINATION "${WORK_DIR}/vendor")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Quality gates, all labelled `quality` (a fast loop skips them: ctest -LE quality).
 #   quality.header.<path>    each header compiles alone, warnings as errors
 #   quality.umbrella.gcc     <sabpi/sabpi.hpp> under g++ 12, warnings as errors

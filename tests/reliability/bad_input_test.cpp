@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every bad input of the library that docs/reliability.md lists, with the exception type and
 // the exact one-line message it gets: the table's library rows are these checks
 // (build/tests/test_reliability -s prints each message).

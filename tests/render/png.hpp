@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A minimal PNG reader for the render tests: 8-bit RGB or RGBA, not interlaced (what
 // rsvg-convert writes), inflated with zlib, unfiltered, and composited over white.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The pictures of `sabpi plan --svg` and `--svg-tree` (tools/sabpi/policy_svg.hpp), rendered
 // with rsvg-convert and decoded: for each environment the picture must not be blank, must be
 // of bounded size and must show the obstacle colour and, where the policy branches, at least

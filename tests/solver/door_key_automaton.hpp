@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A hand-written minimal DFA of (!door U correctkey) & F door over the propositions
 // {door = bit 0, correctkey = bit 1}: 0 needs the key, 1 has it, 2 accepts, 3 is the trap.

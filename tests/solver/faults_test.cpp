@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Faults at run time: dynamics that return NaN are discarded and counted, the solve goes on.
 
 #include <doctest/doctest.h>

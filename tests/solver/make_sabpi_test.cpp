@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // make_sabpi deduces the solver type and gives the solver that the spelled-out type gives;
 // evaluate_policy(problem, ...) is evaluate_policy(problem.dynamics, problem.model, ...).
 #include <sabpi/automaton/explicit_dfa.hpp>

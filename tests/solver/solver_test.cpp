@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The SaBPI solver end to end: soundness against the independent Monte-Carlo evaluator,
 // determinism, the anytime property, limits and validation.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Concept checks and box-bound soundness for the spatial metrics.
 
 #include <doctest/doctest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SpatialIndex against BruteForceIndex: same id (smallest id among exact ties) on random sets
 // from fixed seeds, with interleaved clear / build / insert / query, for Euclidean 2-D, 4-D,
 // 12-D and for an SE(2) x R metric with angle wrap-around.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Test-local metrics and random point generators for the spatial tests.
 

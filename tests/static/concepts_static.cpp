@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Compile-only checks of the core concepts: each static_assert is a test, run by the compiler.
 #include <Eigen/Core>
 #include <cstddef>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Compile-only checks of the core concepts against the library's own models and against
 // near misses, one group per concept: each static_assert is a test, run by the compiler.
 #include <sabpi/automaton/explicit_dfa.hpp>

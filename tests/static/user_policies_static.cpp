@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Compile-only checks that the Sampler, Expander and BeliefModel concepts state everything the
 // library calls: a minimal user type with exactly the members of its concept instantiates
 // every planner, policy extraction, the Monte-Carlo evaluator and the oracle (explicit

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The AND/OR tree on a hand-built example: exact expectation and worst-case backups, deeper
 // backups, the lexicographic tie-breaker, the user-tree recompute path, and a deep chain.
 #include <sabpi/tree/and_or_tree.hpp>

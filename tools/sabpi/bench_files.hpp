@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The text files of `sabpi bench`: reading a runs or trace CSV, merging shards, and turning

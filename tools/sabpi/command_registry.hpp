@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The `sabpi` tool's subcommand registry and its exit-status contract.

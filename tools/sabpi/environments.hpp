@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The benchmark environments and planning algorithms of the `sabpi` tool, shared by `plan`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `sabpi ltlf`: an LTLf formula's minimal DFA, as a transition table or a Graphviz drawing.
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sabpi command-line tool. Subcommands register themselves from their own files in this
 // folder (command_registry.hpp); this file only hands the arguments to the registry.
 #include <iostream>

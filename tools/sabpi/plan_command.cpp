@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `sabpi plan`: solve one benchmark instance with SaBPI and report the policy's exact value,
 // optionally checked by Monte-Carlo execution, exported as JSON (docs/policy-json.md) and
 // drawn as SVG pictures (policy_svg.hpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The pictures of `sabpi plan --svg` and `--svg-tree`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// A one-line progress display on stderr for long-running subcommands (`plan`, later `bench`).

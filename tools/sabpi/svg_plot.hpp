@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// A small SVG writer for the figures of `sabpi bench plot` (panels of box plots, one box per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Binding a problem's propositions to an automaton's atoms, by name.

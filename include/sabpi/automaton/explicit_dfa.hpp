@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `ExplicitDfa`: a complete deterministic finite automaton over letters that are bitmasks of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// UCB for Strategy (policy-subtree) selection: Ho, Sunberg and Lahijanian, "Sampling-based

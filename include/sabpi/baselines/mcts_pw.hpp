@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// MCTS with progressive widening (Couëtoux et al., "Continuous upper confidence trees",

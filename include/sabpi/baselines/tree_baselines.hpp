@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The baselines of DESIGN §4 that grow the same belief tree as SaBPI: kinodynamic RRT and

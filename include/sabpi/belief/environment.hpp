@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The hidden environment: a finite set E of environment states with a joint prior, and the

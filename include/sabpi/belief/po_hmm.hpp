@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The persistent-observation HMM of the paper (Def. 1) joined with the task automaton: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Binds a problem's proposition names to the bits of its automaton's letters.

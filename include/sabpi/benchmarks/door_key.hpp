@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Door-Key (the paper's first benchmark, DESIGN §5): find the correct key among several

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Fire Detection (the paper's fourth benchmark, DESIGN §5): a quadcopter checks n fire sites

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Fork (the paper's second benchmark, DESIGN §5): a second-order car must reach the exit

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Randomised priors for benchmark trials (DESIGN §5: "each hidden boolean's prior uniform in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Continuous Rock-Sample (the paper's third benchmark, DESIGN §5): a rover with a fuel tank

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The compile-time contracts between sabpi's components. A solver is a composition of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `Packed<T>`: how the library stores a value it keeps by the million (tree nodes, index

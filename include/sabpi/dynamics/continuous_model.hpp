@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The contract of a continuous-time robot model xdot = f(x, u), before discretisation. An

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The double integrator pdot = v, vdot = u in N dimensions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The robot models and integrators: `#include <sabpi/dynamics/dynamics.hpp>` brings them all.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The second-order car with a fuel tank that burns with time and speed (the C-RS rover).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `Integrated<Model, Integrator>`: a continuous model discretised by an integrator policy, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Fixed-step integrator policies for xdot = f(x, u) with u held constant over the step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Building blocks of the models' metrics: angles on the circle and Euclidean parts, each with

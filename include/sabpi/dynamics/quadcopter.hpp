@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// A 12-state quadcopter: rigid body with ZYX Euler angles, driven by collective thrust and three

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The second-order car (x, y, θ, v) driven by acceleration and turn rate (the Fork robot).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The single integrator xdot = u in N dimensions (the Door-Key robot's simplest dynamics).

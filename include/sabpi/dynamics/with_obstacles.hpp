@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `WithObstacles<D, FreeSpace>`: a `Dynamics` whose valid states must also lie in free space.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// An independent check of a policy's reported value: Monte-Carlo execution in sampled true

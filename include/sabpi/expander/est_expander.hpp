@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// EST-style node selection (Hsu, Latombe and Motwani, "Path planning in expansive

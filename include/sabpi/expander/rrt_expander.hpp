@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// RRT-style node selection for the Explore step (LaValle and Kuffner, "Randomized

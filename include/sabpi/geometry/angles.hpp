@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Angles on the circle, shared by the models' metrics and the spatial index.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Regions of the robot's state space: boxes, balls, half-balls and half-spaces on chosen

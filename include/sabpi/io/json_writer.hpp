@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `JsonWriter`: a small streaming JSON writer (output only), so that the library's exporters

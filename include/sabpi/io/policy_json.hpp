@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `write_policy_json`: a policy tree as JSON (format "sabpi-policy", version 1), with the

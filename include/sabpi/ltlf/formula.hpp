@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The abstract syntax of LTLf formulas (De Giacomo and Vardi, "Linear Temporal Logic and Linear

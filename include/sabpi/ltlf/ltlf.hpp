@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The LTLf front end: the formula AST, the parser (standard and Spot syntaxes) and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The LTLf parser (the Spot / LTLf2DFA family of syntaxes).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The pattern families of the LTLf benchmarks and tests, as formulas in the standard syntax

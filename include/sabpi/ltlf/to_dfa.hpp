@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// LTLf formula to minimal `ExplicitDfa` (the algorithm is described in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The oracle upper bound of DESIGN §5: the exact optimal value of a problem relaxed to a point

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The result of planning: an observation-feedback motion policy, as a tree of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// A planning problem: the robot, the PO-SHS's discrete part, the start and the sampling box.

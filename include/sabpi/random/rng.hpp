@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The one source of randomness: a seeded generator passed in explicitly, never global.

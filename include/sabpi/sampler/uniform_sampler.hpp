@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The default sampler: uniform states in a box, uniform controls, uniform durations.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// What the belief-tree planners share: the tree's payloads, propagation of a control

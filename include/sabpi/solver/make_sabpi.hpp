@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `make_sabpi`: a SaBPI solver whose dynamics and belief model types are deduced from the

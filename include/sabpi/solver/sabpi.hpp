@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// SaBPI: Sampling-based Bandit-guided Policy Iteration (Ho, Sunberg and Lahijanian,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `BruteForceIndex`: the linear scan, the reference the k-d forest is tested against and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Metrics for nearest-neighbour search: the `SpatialMetric` contract, its refinement

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// What a nearest-neighbour query returns, and the stored (point, id) record.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// `SpatialIndex`: exact (or (1 + ε)-approximate) nearest neighbour under a generic metric, with

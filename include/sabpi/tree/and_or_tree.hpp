@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// A generic AND/OR tree with exact value backups. It knows nothing of planning: OR nodes

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A project that carries sabpi's source tree and add_subdirectory()s it.
 cmake_minimum_required(VERSION 3.23)
 project(sabpi_add_subdirectory_consumer LANGUAGES CXX)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A project that uses an installed sabpi.
 cmake_minimum_required(VERSION 3.23)
 project(sabpi_find_package_consumer LANGUAGES CXX)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Multi-terminal decision diagrams over the bits of a letter: the symbolic transition function
