@@ -315,7 +315,7 @@ TEST_SUITE("belief") {
     CHECK(m.probability(outcome(out, 0).belief, 2) == Approx(5.0 / 7.0));
     CHECK(m.belief(outcome(out, 0).belief).entries.size() == 2);
     CHECK(m.probability(outcome(out, 1).belief, 1) == 1.0);
-    // The observation happens in key region 1: DFA first, then Z (DESIGN §2). Entering it
+    // The observation happens in key region 1: DFA first, then Z (docs/semantics.md). Entering it
     // accepts e = 1 and traps e = 0, 2, whatever is observed afterwards.
     const BeliefId entered = m.after_letter(b0, RegionMask{1} << 1);
     CHECK(m.accepted_mass(entered) == Approx(0.3));

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The oracle upper bound (DESIGN §5, docs/oracle.md): exact values on cases worked by hand,
+// The oracle upper bound (docs/oracle.md): exact values on cases worked by hand,
 // topology (Fork is not a teleport problem), stability under the grid resolution, and the
 // bound against the values SaBPI reaches.
 

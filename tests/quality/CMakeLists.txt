@@ -3,7 +3,9 @@
 #   quality.header.<path>    each header compiles alone, warnings as errors
 #   quality.umbrella.gcc     <sabpi/sabpi.hpp> under g++ 12, warnings as errors
 #   quality.umbrella.clang   the same under clang++ 14
-#   quality.format           every tracked C++ file is in the .clang-format style
+#   quality.format           every tracked C++ file is in the .clang-format style, and every
+#                            source file starts with its SPDX licence line
+#   quality.docs_standalone  README, docs/, include/, tools/ cite no document outside the repo
 #   quality.sanitizers       a nested ASan+UBSan build (<build>/sanitize) runs the doctest suite
 #   quality.doxygen          the API reference (the `docs` target) builds without a warning
 set(_strict -std=c++20 -Wall -Wextra -Wpedantic -Werror -fdiagnostics-color=never)
@@ -73,6 +75,12 @@ add_test(NAME quality.sanitizers
 # It runs its own `-j2` build and ctest, so it takes both of CI's cores.
 set_tests_properties(quality.sanitizers PROPERTIES LABELS "quality;sanitizers" PROCESSORS 2
                                                    TIMEOUT 1500)
+
+# The documentation stands alone: no citation of the design notes or the paper's source file.
+add_test(NAME quality.docs_standalone
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P
+                 "${PROJECT_SOURCE_DIR}/cmake/CheckStandalone.cmake")
+set_tests_properties(quality.docs_standalone PROPERTIES LABELS quality)
 
 # The README's ten-line sample is the example the suite builds and runs, line for line.
 add_test(NAME quality.readme_sample

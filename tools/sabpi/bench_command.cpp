@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `sabpi bench`: the experiment grid of DESIGN §6 (environments x algorithms x trials), one CSV
+// `sabpi bench`: the experiment grid of docs/experiments.md (environments x algorithms x trials), one CSV
 // row per run, shardable over machines (--shard i/n); `bench merge` joins shard CSVs and
 // `bench plot` draws the figures as SVG. docs/experiments.md has the recipes and the schema.
 
@@ -443,7 +443,7 @@ SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
       ->check(at_least(0))
       ->capture_default_str();
   cmd->add_flag("--no-bound", opt->no_bound,
-                "leave upper_bound empty (skip the oracle upper bound of DESIGN §5)");
+                "leave upper_bound empty (skip the oracle upper bound)");
   cmd->add_flag("--quiet,-q", opt->quiet, "no progress lines on stderr");
 
   auto merge = std::make_shared<MergeOptions>();

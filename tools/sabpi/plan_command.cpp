@@ -43,7 +43,7 @@ constexpr double default_seconds = 10.0;
 struct PlanOptions {
   std::string env;
   std::string algorithm = "sabpi";
-  std::optional<std::uint64_t> prior_seed;  // randomised prior (DESIGN §5)
+  std::optional<std::uint64_t> prior_seed;  // randomised prior (docs/benchmarks.md)
   std::string prior;                        // "paper", "paper-b" or empty
   std::uint64_t seed = 1;
   std::optional<std::uint64_t> iterations;
@@ -117,7 +117,7 @@ std::string number(double x, int precision = 6) {
 /// Solves `problem` with `Solver` as the options say, prints the report, writes the policy.
 template <class Solver, class D, class M>
 int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
-  // The oracle upper bound of DESIGN §5, computed before (and not counted in) the solve.
+  // The oracle upper bound (docs/oracle.md), computed before (and not counted in) the solve.
   const double upper_bound = sabpi::oracle_upper_bound(problem).value;
   std::optional<Solver> solver;
   try {
@@ -328,7 +328,7 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       ->capture_default_str();
   auto* prior_seed = cmd->add_option("--prior-seed", opt->prior_seed,
                                      "randomise the prior: each hidden boolean uniform in "
-                                     "[0.05, 0.95] from this seed (DESIGN §5)")
+                                     "[0.05, 0.95] from this seed")
                          ->check(at_least(0));
   cmd->add_option("--prior", opt->prior,
                   "paper: the paper's fixed prior (Rock-Sample [0.5, 0.6, 0.7]); paper-b: "

@@ -4,7 +4,7 @@
 /// MCTS with progressive widening (Couëtoux et al., "Continuous upper confidence trees",
 /// LION 2011; the double progressive widening of Sunberg and Kochenderfer's POMCPOW without
 /// the observation widening, since observations here are finite) on the same belief tree:
-/// the baseline of DESIGN §4.
+/// the baseline of docs/baselines.md.
 
 #include <algorithm>
 #include <chrono>
@@ -24,7 +24,7 @@
 
 namespace sabpi {
 
-/// MCTS-PW's knobs, starting from the common defaults (DESIGN §4, docs/baselines.md).
+/// MCTS-PW's knobs, starting from the common defaults (docs/baselines.md).
 struct MctsParams {
   double k_a = 10;  ///< progressive widening: at most k_a N(n)^alpha_a actions
   double alpha_a = 0.5;
@@ -44,7 +44,7 @@ struct MctsParams {
 /// \brief UCT over sampled (u, t) actions with progressive widening and random rollouts;
 /// reward = accepted mass at the end of a simulation. Its value estimates are not sound,
 /// so `value()` is the exact success probability of its greedy policy (highest mean reward
-/// at every node, every outcome; an outcome never expanded stops there), as DESIGN §4
+/// at every node, every outcome; an outcome never expanded stops there), as docs/baselines.md
 /// prescribes for every algorithm.
 template <Dynamics D, BeliefModel M, class S = UniformSampler<D>>
 requires Sampler<S, D>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// The baselines of DESIGN §4 that grow the same belief tree as SaBPI: kinodynamic RRT and
+/// The baselines (docs/baselines.md) that grow the same belief tree as SaBPI: kinodynamic RRT and
 /// SaBRS. They reuse the tree, the propagation with guards, the expander and the belief
 /// model, and differ only in what an iteration grows and how values back up.
 

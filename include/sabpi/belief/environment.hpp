@@ -2,7 +2,7 @@
 #pragma once
 /// \file
 /// The hidden environment: a finite set E of environment states with a joint prior, and the
-/// observation models Z_k(o | e) of DESIGN §2.
+/// observation models Z_k(o | e) of docs/semantics.md.
 
 #include <cmath>
 #include <cstddef>

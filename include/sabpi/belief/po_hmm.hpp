@@ -42,7 +42,7 @@ struct ObservationRegion {
 };
 
 /// \brief PO-HMM x DFA: labels L(r, e), observation regions with Z_k(o | e), memory bits,
-/// the DFA jump and the Bayes update on the joint (q, e) belief (DESIGN §2). Models
+/// the DFA jump and the Bayes update on the joint (q, e) belief (docs/semantics.md). Models
 /// `BeliefModel`.
 ///
 /// Accepting automaton states absorb: once the trace satisfies the task for some e, that

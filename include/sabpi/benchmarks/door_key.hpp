@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Door-Key (the paper's first benchmark, DESIGN §5): find the correct key among several
+/// Door-Key (the paper's first benchmark, docs/benchmarks.md): find the correct key among several
 /// key regions, then go through the door. Observations are perfect, so the optimum is 1.
 
 #include <cstddef>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Fire Detection (the paper's fourth benchmark, DESIGN §5): a quadcopter checks n fire sites
+/// Fire Detection (the paper's fourth benchmark, docs/fire_detection.md): a quadcopter checks n fire sites
 /// with noisy sensors and reports at exit A (left) if some site burns, else at exit B (right).
 /// Geometry, numbers and a top view: docs/fire_detection.md.
 
@@ -28,7 +28,7 @@
 
 namespace sabpi {
 
-/// The task of Fire Detection (DESIGN §5): never an obstacle, no exit before the right one,
+/// The task of Fire Detection (docs/fire_detection.md): never an obstacle, no exit before the right one,
 /// and eventually exit A with fire somewhere or exit B with no fire anywhere.
 inline constexpr const char* fire_detection_task =
     "G !obs & ((!a & !b) U ((a & fire) | (b & !fire)))";

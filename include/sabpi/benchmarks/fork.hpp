@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Fork (the paper's second benchmark, DESIGN §5): a second-order car must reach the exit
+/// Fork (the paper's second benchmark, docs/benchmarks.md): a second-order car must reach the exit
 /// through one of two passages, each of which may be blocked; it can look at each passage,
 /// imperfectly, from an observation region in front of it.
 

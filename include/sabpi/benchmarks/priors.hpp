@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Randomised priors for benchmark trials (DESIGN §5: "each hidden boolean's prior uniform in
+/// Randomised priors for benchmark trials (docs/benchmarks.md: "each hidden boolean's prior uniform in
 /// [0.05, 0.95], drawn from the trial seed").
 
 #include <cstddef>

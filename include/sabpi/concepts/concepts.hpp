@@ -2,7 +2,7 @@
 #pragma once
 /// \file
 /// The compile-time contracts between sabpi's components. A solver is a composition of
-/// models of these concepts (DESIGN §3); a wrong type fails here, with the concept's name.
+/// models of these concepts (docs/concepts.md); a wrong type fails here, with the concept's name.
 
 #include <concepts>
 #include <cstddef>
@@ -159,7 +159,7 @@ struct BeliefView {
 };
 
 /// \brief The partially observable semantics: labels, observations and the belief over the
-/// joint (automaton state, environment state) (DESIGN §2).
+/// joint (automaton state, environment state) (docs/semantics.md).
 ///
 /// Must provide, for its `State`, copy construction (the oracle plans on a copy) and:
 /// - `occupancy(x)`: the labeled regions containing x (a change is a letter guard);

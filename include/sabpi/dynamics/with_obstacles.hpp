@@ -16,7 +16,7 @@ namespace sabpi {
 /// workspace (the region geometry lives elsewhere; this wrapper takes any predicate). Inner
 /// validity is tested first, so the predicate only sees states within the model's own limits.
 /// Everything else (step, metric, box bound, control box) is the inner dynamics'.
-/// Labeled "obstacles" that appear in the task are labels, not invalid states (DESIGN §2).
+/// Labeled "obstacles" that appear in the task are labels, not invalid states (docs/semantics.md).
 template <Dynamics D, class FreeSpace>
 requires std::predicate<const FreeSpace&, const typename D::State&>
 class WithObstacles {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// The oracle upper bound of DESIGN §5: the exact optimal value of a problem relaxed to a point
+/// The oracle upper bound (docs/oracle.md): the exact optimal value of a problem relaxed to a point
 /// robot that moves freely and instantly through the free workspace. Hard obstacles, region
 /// geometry and topology, observations, memory bits, labels and the task automaton are kept;
 /// dynamics, speed and fuel are dropped. The relaxation is a finite MDP over (cell of the
@@ -174,7 +174,7 @@ OracleParams oracle_resolve(const Problem& problem, OracleParams params) {
 
 }  // namespace detail
 
-/// \brief The region-cell adjacency graph of the free workspace (DESIGN §5), the graph that
+/// \brief The region-cell adjacency graph of the free workspace (docs/oracle.md), the graph that
 /// `oracle_upper_bound` walks.
 ///
 /// The workspace box (the problem's sampling box on the first `params.dims` coordinates) is cut
@@ -358,7 +358,7 @@ OracleCellGraph oracle_cell_graph(const Problem& problem, const OracleParams& pa
 }
 
 /// \brief The optimal value of `problem` relaxed to a point robot moving freely and instantly
-/// through the free workspace (DESIGN §5): an upper bound on the value any algorithm can reach
+/// through the free workspace (docs/oracle.md): an upper bound on the value any algorithm can reach
 /// (under the sampling assumption of docs/oracle.md).
 ///
 /// `embed(position)` maps a workspace point (an `Eigen::VectorXd` of `params.dims`

@@ -2,7 +2,7 @@
 #pragma once
 /// \file
 /// What the belief-tree planners share: the tree's payloads, propagation of a control
-/// with guards (DESIGN §2), the statistics, and the extraction of a policy.
+/// with guards (docs/semantics.md), the statistics, and the extraction of a policy.
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 /// \file
 /// SaBPI: Sampling-based Bandit-guided Policy Iteration (Ho, Sunberg and Lahijanian,
 /// "Sampling-based Task and Kinodynamic Motion Planning under Semantic Uncertainty"),
-/// Algorithms 1-3, on the semantics of DESIGN §2.
+/// Algorithms 1-3, on the semantics of docs/semantics.md.
 
 #include <algorithm>
 #include <chrono>
@@ -152,7 +152,7 @@ struct ExpectedSuccess {
 /// synthesis for nondeterministic hybrid systems", RA-L 2024), ignoring probabilities: a
 /// node wins (1) when every environment state of its support is accepted; an action's value
 /// is the minimum over its outcomes. Ties (and all losing policies) are ordered by the
-/// heuristic cost of DESIGN §4: the worst case over the support of the automaton distance
+/// heuristic cost of docs/baselines.md: the worst case over the support of the automaton distance
 /// to acceptance. The policy it returns is scored by exact evaluation, like every other.
 struct WorstCase {
   using Backup = WorstCaseBackup;
@@ -180,7 +180,7 @@ struct BanditSubtree {
 };
 
 /// The whole tree, no bandit selection, one nearest-neighbour search over every node that
-/// can still improve (the kinodynamic RRT baseline of DESIGN §4).
+/// can still improve (the kinodynamic RRT baseline, docs/baselines.md).
 struct WholeTree {
   static constexpr bool bandit = false;
 };

@@ -2,7 +2,7 @@
 #pragma once
 /// \file
 /// `SpatialIndex`: exact (or (1 + ε)-approximate) nearest neighbour under a generic metric, with
-/// cheap inserts and a cheap rebuild, for the RRT-style Explore step (DESIGN §2): the index is
+/// cheap inserts and a cheap rebuild, for the RRT-style Explore step (docs/semantics.md): the index is
 /// rebuilt from the selected policy subtree every iteration, then takes k queries interleaved with
 /// inserts.
 ///
