@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `sabpi bench`: the experiment grid of docs/experiments.md (environments x algorithms x trials), one CSV
-// row per run, shardable over machines (--shard i/n); `bench merge` joins shard CSVs and
+// `sabpi bench`: the experiment grid of docs/experiments.md (environments x algorithms x trials),
+// one CSV row per run, shardable over machines (--shard i/n); `bench merge` joins shard CSVs and
 // `bench plot` draws the figures as SVG. docs/experiments.md has the recipes and the schema.
 
 #include <unistd.h>

@@ -48,7 +48,8 @@ namespace sabpi::cli {
 
 /// What an environment's problem depends on besides its name.
 struct EnvOptions {
-  /// Randomise the prior (docs/benchmarks.md): each hidden boolean uniform in [0.05, 0.95] from this.
+  /// Randomise the prior (docs/benchmarks.md): each hidden boolean uniform in [0.05, 0.95] from
+  /// this.
   std::optional<std::uint64_t> prior_seed;
   /// "paper", "paper-b" (Rock-Sample's second prior) or empty: the paper's fixed prior.
   std::string prior;

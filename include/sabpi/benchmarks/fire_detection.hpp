@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Fire Detection (the paper's fourth benchmark, docs/fire_detection.md): a quadcopter checks n fire sites
-/// with noisy sensors and reports at exit A (left) if some site burns, else at exit B (right).
-/// Geometry, numbers and a top view: docs/fire_detection.md.
+/// Fire Detection (the paper's fourth benchmark, docs/fire_detection.md): a quadcopter checks n
+/// fire sites with noisy sensors and reports at exit A (left) if some site burns, else at exit B
+/// (right). Geometry, numbers and a top view: docs/fire_detection.md.
 
 #include <array>
 #include <cmath>
@@ -28,8 +28,8 @@
 
 namespace sabpi {
 
-/// The task of Fire Detection (docs/fire_detection.md): never an obstacle, no exit before the right one,
-/// and eventually exit A with fire somewhere or exit B with no fire anywhere.
+/// The task of Fire Detection (docs/fire_detection.md): never an obstacle, no exit before the right
+/// one, and eventually exit A with fire somewhere or exit B with no fire anywhere.
 inline constexpr const char* fire_detection_task =
     "G !obs & ((!a & !b) U ((a & fire) | (b & !fire)))";
 

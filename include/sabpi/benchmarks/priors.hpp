@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Randomised priors for benchmark trials (docs/benchmarks.md: "each hidden boolean's prior uniform in
-/// [0.05, 0.95], drawn from the trial seed").
+/// Randomised priors for benchmark trials (docs/benchmarks.md): each hidden boolean's prior uniform
+/// in [0.05, 0.95], drawn from the trial's prior seed.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Continuous Rock-Sample (the paper's third benchmark, docs/benchmarks.md): a rover with a fuel tank
-/// must sample one rock, and wants it to be a good one; it can judge each rock, imperfectly,
+/// Continuous Rock-Sample (the paper's third benchmark, docs/benchmarks.md): a rover with a fuel
+/// tank must sample one rock, and wants it to be a good one; it can judge each rock, imperfectly,
 /// from within a radius around it.
 
 #include <array>

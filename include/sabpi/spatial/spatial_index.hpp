@@ -2,9 +2,9 @@
 #pragma once
 /// \file
 /// `SpatialIndex`: exact (or (1 + ε)-approximate) nearest neighbour under a generic metric, with
-/// cheap inserts and a cheap rebuild, for the RRT-style Explore step (docs/semantics.md): the index is
-/// rebuilt from the selected policy subtree every iteration, then takes k queries interleaved with
-/// inserts.
+/// cheap inserts and a cheap rebuild, for the RRT-style Explore step (docs/semantics.md): the index
+/// is rebuilt from the selected policy subtree every iteration, then takes k queries interleaved
+/// with inserts.
 ///
 /// Structure: the logarithmic method of Bentley and Saxe ("Decomposable searching problems I:
 /// Static-to-dynamic transformation", J. Algorithms 1(4), 1980) over static k-d trees
