@@ -39,3 +39,6 @@
 #include <sabpi/solver/sabpi.hpp>
 #include <sabpi/spatial/spatial.hpp>
 #include <sabpi/tree/and_or_tree.hpp>
+#include <sabpi/viz/policy_svg.hpp>
+#include <sabpi/viz/svg.hpp>
+#include <sabpi/viz/workspace.hpp>

@@ -23,11 +23,49 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 #include "cli/sabpi_process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// The entries of a --help text's "Options:" and "Positionals:" sections (an entry: its first
+// line, starting with two blanks, and its continuation lines) that neither state a default
+// (CLI11's "TYPE=value", or "default" in the description) nor say REQUIRED or "required".
+std::vector<std::string> entries_without_default(const std::string& help) {
+  std::vector<std::string> entries;
+  bool in_section = false;
+  std::size_t at = 0;
+  while (at < help.size()) {
+    std::size_t end = help.find('\n', at);
+    if (end == std::string::npos) end = help.size();
+    const std::string line = help.substr(at, end - at);
+    at = end + 1;
+    if (line == "Options:" || line == "Positionals:") {
+      in_section = true;
+    } else if (line.empty()) {
+      in_section = false;
+    } else if (in_section && line.size() > 2 && line[0] == ' ' && line[1] == ' ' &&
+               line[2] != ' ') {
+      entries.push_back(line);
+    } else if (in_section && !entries.empty()) {
+      entries.back() += "\n" + line;
+    }
+  }
+  std::vector<std::string> bad;
+  for (const std::string& e : entries) {
+    // The option's names and type come first, then two or more blanks and the description.
+    std::string head = e.substr(0, std::min(e.find('\n'), e.find("   ")));
+    for (std::size_t p; (p = head.find(">=")) != std::string::npos;) head.replace(p, 2, "GE");
+    const bool fine =
+        head.find('=') != std::string::npos || e.find("REQUIRED") != std::string::npos ||
+        e.find("required") != std::string::npos || e.find("default") != std::string::npos ||
+        e.find("--help") != std::string::npos || e.find("--version") != std::string::npos;
+    if (!fine) bad.push_back(e);
+  }
+  return bad;
+}
 using namespace sabpi::test;  // NOLINT: a test file
 
 nlohmann::json parse_report(const Run& r) {
@@ -153,9 +191,10 @@ TEST_SUITE("cli") {
       CHECK(r.out.find(c.names) != std::string::npos);
       CHECK(r.out.find("run 'sabpi plan --help'") != std::string::npos);
     }
+    // --k 0 fails where the help says it would (INT>=1): one line, then the hint.
     const Run k0 = run("plan --env door-key --k 0 2>&1 >/dev/null");
     CHECK(k0.status == 2);
-    CHECK(k0.out.rfind("sabpi plan: --k = 0: ", 0) == 0);  // one line, then the hint
+    CHECK(k0.out.rfind("--k: must be an integer >= 1, got 0", 0) == 0);
     CHECK(std::count(k0.out.begin(), k0.out.end(), '\n') == 2);
   }
 
@@ -239,6 +278,41 @@ TEST_SUITE("cli") {
     CHECK(capped.out.find("more than 50 states explored") != std::string::npos);
     CHECK(capped.out.find("--max-states") != std::string::npos);
     CHECK(run("ltlf --max-states 0 a 2>/dev/null").status == 2);
+  }
+
+  TEST_CASE("--help of every command states every default and marks required options") {
+    if (!have_cli()) return;
+    for (const char* command : {"", "plan", "ltlf", "bench", "bench plot", "bench merge"}) {
+      const Run r = run(std::string(command) + " --help");
+      CAPTURE(command);
+      CHECK(r.status == 0);
+      const auto bad = entries_without_default(r.out);
+      for (const std::string& e : bad) MESSAGE("no default and not required: ", e);
+      CHECK(bad.empty());
+    }
+    // The checker itself: it flags an option without a default, and passes the three kinds.
+    CHECK(entries_without_default("Options:\n  --a UINT:INT>=0  no default here\n").size() == 1);
+    CHECK(entries_without_default("Options:\n  --a UINT:INT>=0=3  three\n  --b TEXT REQUIRED"
+                                  "  b\n  --c TEXT  c (default: none)\n")
+              .empty());
+    const Run plan = run("plan --help");
+    CHECK(plan.out.find("--prior TEXT:{paper,paper-b}=paper") != std::string::npos);
+    CHECK(plan.out.find("--env TEXT:{door-key,fork,rock-sample,fire-detection} REQUIRED") !=
+          std::string::npos);
+    CHECK(plan.out.find("--k UINT:INT>=1=1000") != std::string::npos);  // 0 is invalid
+  }
+
+  TEST_CASE("ltlf --help lists the operators of both syntaxes") {
+    if (!have_cli()) return;
+    const Run r = run("ltlf --help");
+    CHECK(r.status == 0);
+    for (const char* op : {"!", "X (strong next)", "WX (weak next)", "F (eventually)", "G (always)",
+                           "U (until)", "R (release)", "W (weak until)", "& or &&", "| or ||",
+                           "-> (implies)", "<-> (equivalence)", "true  false", "--syntax standard",
+                           "--syntax spot", "X is weak next, X[!] strong next", "1, 0"}) {
+      CAPTURE(op);
+      CHECK(r.out.find(op) != std::string::npos);
+    }
   }
 
   TEST_CASE("plan --help exits 0") {

@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The program every consumer project of tests/package builds: it needs sabpi's headers, C++20
-// concepts and Eigen (sabpi's one usage requirement), and prints "sabpi consumer: ok".
+// concepts and Eigen (sabpi's one usage requirement), and prints "sabpi consumer: ok". It also
+// draws a problem of its own (drawn_problem.hpp) with the library's pictures.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdio>
 #include <sabpi/sabpi.hpp>
+#include <string>
+
+#include "drawn_problem.hpp"
 
 namespace {
 
@@ -29,6 +34,19 @@ int main() {
   const Eigen::Vector2d x(3.0, 4.0);
   if (!dfa.is_accepting(q) || x.norm() != 5.0) {
     std::puts("sabpi consumer: wrong result");
+    return 1;
+  }
+  // The beacon is right with probability 0.9, so the best policy's value is 0.9; the pictures
+  // show the consumer's regions, its obstacle and its battery (1 at the start).
+  const consumer::Drawn drawn = consumer::draw_labs();
+  const auto has = [](const std::string& svg, const char* what) {
+    return svg.find(what) != std::string::npos;
+  };
+  if (std::abs(drawn.value - 0.9) > 1e-9 || !has(drawn.workspace, "id=\"workspace-top\"") ||
+      !has(drawn.workspace, "id=\"obstacles-top\"") || !has(drawn.workspace, ">lab_a<") ||
+      !has(drawn.workspace, ">beacon<") || !has(drawn.workspace, "battery 1 at the start") ||
+      !has(drawn.tree, ">battery 1<")) {
+    std::puts("sabpi consumer: wrong picture");
     return 1;
   }
   std::puts("sabpi consumer: ok");

@@ -6,6 +6,7 @@
 #   quality.format           every tracked C++ file is in the .clang-format style, and every
 #                            source file starts with its SPDX licence line
 #   quality.docs_standalone  README, docs/, include/, tools/ cite no document outside the repo
+#   quality.docs_outputs     the deterministic command outputs quoted in the docs are current
 #   quality.sanitizers       a nested ASan+UBSan build (<build>/sanitize) runs the doctest suite
 #   quality.doxygen          the API reference (the `docs` target) builds without a warning
 set(_strict -std=c++20 -Wall -Wextra -Wpedantic -Werror -fdiagnostics-color=never)
@@ -81,6 +82,19 @@ add_test(NAME quality.docs_standalone
          COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P
                  "${PROJECT_SOURCE_DIR}/cmake/CheckStandalone.cmake")
 set_tests_properties(quality.docs_standalone PROPERTIES LABELS quality)
+
+# The command outputs quoted in the docs are what the commands print now: scripts/update_docs.py
+# reruns every deterministic one (fixed seeds and iteration budgets; time figures masked) and
+# names the document, line and command of each that differs. Needs the tool and the examples.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND AND TARGET sabpi)
+  add_test(NAME quality.docs_outputs
+           COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/update_docs.py" --check
+                   --bin "${SABPI_BIN_DIR}")
+  set_tests_properties(quality.docs_outputs PROPERTIES LABELS quality TIMEOUT 600)
+elseif(TARGET sabpi)
+  _sabpi_missing_tool_test(quality.docs_outputs python3)
+endif()
 
 # The README's ten-line sample is the example the suite builds and runs, line for line.
 add_test(NAME quality.readme_sample

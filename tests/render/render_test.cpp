@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The pictures of `sabpi plan --svg` and `--svg-tree` (tools/sabpi/policy_svg.hpp), rendered
+// The pictures of `sabpi plan --svg` and `--svg-tree` (include/sabpi/viz/policy_svg.hpp), rendered
 // with rsvg-convert and decoded: for each environment the picture must not be blank, must be
 // of bounded size and must show the obstacle colour and, where the policy branches, at least
 // two branch colours. rsvg-convert's --export-id renders the workspace panels alone, so the
 // legend's swatches (which carry the same colours) cannot make a check pass. The colours are
-// policy_svg.hpp's constants; the number of branches comes from the policy's JSON file.
+// viz/policy_svg.hpp's constants; the number of branches comes from the policy's JSON file.
 //
 // rsvg-convert is found by CMake (SABPI_RSVG_CONVERT) and zlib decodes the PNGs
 // (SABPI_HAVE_ZLIB); a missing one fails these tests and says to run scripts/install-deps.sh.
@@ -19,8 +19,9 @@
 
 #include <sabpi/benchmarks/fork.hpp>
 
+#include <sabpi/viz/policy_svg.hpp>
 #include "cli/sabpi_process.hpp"
-#include "policy_svg.hpp"
+#include "package/drawn_problem.hpp"
 #if SABPI_HAVE_ZLIB
 #include "render/png.hpp"
 #endif
@@ -29,7 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace sabpi::test;  // NOLINT: a test file
-namespace svg = sabpi::cli::svg;
+namespace svg = sabpi::viz;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -145,6 +146,31 @@ TEST_SUITE("render") {
     // The paper's prior makes "go to exit A" optimal without looking (0.989); prior seed 2
     // gives a policy that observes and branches within 300 iterations.
     check_environment({"fire-detection", "--iterations 300 --prior-seed 2", true, true});
+  }
+  TEST_CASE(
+      "a consumer's own problem (tests/package/drawn_problem.hpp): its regions, obstacle, "
+      "battery, branches") {
+    if (!have_renderer()) return;
+    const consumer::Drawn drawn = consumer::draw_labs();
+    CHECK(drawn.value == doctest::Approx(0.9));  // the beacon's accuracy
+    const fs::path a = scratch("render_consumer.svg"), b = scratch("render_consumer_tree.svg");
+    std::ofstream(a) << drawn.workspace;
+    std::ofstream(b) << drawn.tree;
+    const Image panel = render(a, "workspace-top");
+    CHECK(panel.count(svg::panel_background, 1) > 30'000);
+    // The block [3.5, 4.5] x [1.5, 2.5] at 44 px per metre: about 44 x 44 px of obstacle.
+    CHECK(panel.count(svg::obstacle_color) > 1500);
+    CHECK(panel.count(svg::obstacle_color) < 2500);
+    CHECK(panel.count(svg::start_color) > 30);
+    // The beacon says which lab is open: two branches, both drawn.
+    CHECK(branch_colours(panel, 2, 150) == 2);
+    // The battery is printed: at the start, and at each of the two stops.
+    CHECK(drawn.workspace.find("battery 1 at the start") != std::string::npos);
+    const Image tree = render(b);
+    CHECK(tree.non_white() > 2000);
+    CHECK(branch_colours(tree, 2, 40) == 2);
+    // The caption of this small tree is not clipped: the picture is wider than its text.
+    CHECK(tree.width >= 600);
   }
 #else
   TEST_CASE("plan --svg renders") {

@@ -391,7 +391,7 @@ int run_plot(const PlotOptions& opt) {
   if (!plot_runs(runs, known_names(), emit))
     std::cout << "no ratio.svg: the upper_bound column is empty\n";
   if (trace)
-    plot_trace(*trace, known_names(), emit);
+    plot_trace(*trace, known_names(), emit, grid_note(runs));
   else
     std::cout << "no anytime.svg: no --trace given\n";
   return sabpi::cli::exit_success;
@@ -425,26 +425,34 @@ SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
 
   cmd->add_option("--envs", opt->envs, env_help)->capture_default_str();
   cmd->add_option("--algorithms", opt->algorithms, alg_help)->capture_default_str();
-  cmd->add_option("--trials", opt->trials, "number of trials (randomised priors)")
+  cmd->add_option("--trials", opt->trials,
+                  "number of trials, each with its randomised prior (required for the grid)")
       ->check(at_least(1));
-  auto* time = cmd->add_option("--time", opt->seconds, "time limit of every run, seconds")
-                   ->check(positive_seconds);
-  cmd->add_option("--iterations", opt->iterations, "iteration limit of every run")
+  auto* time =
+      cmd->add_option(
+             "--time", opt->seconds,
+             "time limit of every run, seconds (required for the grid, unless --iterations)")
+          ->check(positive_seconds);
+  cmd->add_option("--iterations", opt->iterations,
+                  "iteration limit of every run (required for the grid, unless --time)")
       ->check(at_least(1))
       ->excludes(time);
-  cmd->add_option("--shard", opt->shard,
-                  "i/n: run only the runs whose grid index is i-1 mod n (1 <= i <= n)")
+  cmd->add_option(
+         "--shard", opt->shard,
+         "i/n: run only the runs whose grid index is i-1 mod n (1 <= i <= n; default: every run)")
       ->check(shard_check);
-  cmd->add_option("--csv", opt->csv, "write the runs here (one row per run)");
+  cmd->add_option("--csv", opt->csv,
+                  "write the runs here, one row per run (required for the grid)");
   cmd->add_option("--trace", opt->trace,
-                  "write the anytime trace here (a row per improvement of each run's value)");
+                  "write the anytime trace here, a row per improvement of each run's value "
+                  "(default: none)");
   cmd->add_option("--base-seed", opt->base_seed,
                   "trial t's prior and planner seeds derive from (base seed, t)")
       ->check(at_least(0))
       ->capture_default_str();
   cmd->add_flag("--no-bound", opt->no_bound,
-                "leave upper_bound empty (skip the oracle upper bound)");
-  cmd->add_flag("--quiet,-q", opt->quiet, "no progress lines on stderr");
+                "leave upper_bound empty (skip the oracle upper bound; default: compute it)");
+  cmd->add_flag("--quiet,-q", opt->quiet, "no progress lines on stderr (default: progress shown)");
 
   auto merge = std::make_shared<MergeOptions>();
   auto* merge_cmd = cmd->add_subcommand(
@@ -459,7 +467,8 @@ SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
       "Draw DIR/values.svg (box plot of the value per algorithm, a panel per env), "
       "DIR/ratio.svg (value / upper_bound) and, from --trace, DIR/anytime.svg");
   plot_cmd->add_option("--csv", plot->csv, "the runs CSV")->required();
-  plot_cmd->add_option("--trace", plot->trace, "the trace CSV (for anytime.svg)");
+  plot_cmd->add_option("--trace", plot->trace,
+                       "the trace CSV (for anytime.svg; default: none, no anytime.svg)");
   plot_cmd->add_option("--out", plot->out, "the output directory")->required();
 
   return [opt, merge, plot, merge_cmd, plot_cmd] {

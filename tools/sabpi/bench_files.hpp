@@ -248,6 +248,28 @@ inline std::vector<std::string> ordered(const std::set<std::string>& names,
 /// Receives each figure: its file name ("values.svg") and its SVG text.
 using EmitFigure = std::function<void(const std::string& name, const std::string& svg)>;
 
+/// What a figure's title says about the grid: "(20 trials, 60 s per run)" from the runs CSV;
+/// "iterations per run" when no run had a time limit.
+inline std::string grid_note(const CsvFile& runs) {
+  const std::size_t trial_c = runs.column("trial"), limit_c = runs.column("time_limit");
+  std::set<std::string> trials;
+  std::set<double> limits;
+  for (std::size_t r = 0; r < runs.rows.size(); ++r) {
+    trials.insert(runs.rows[r][trial_c]);
+    if (!runs.rows[r][limit_c].empty()) limits.insert(number_at(runs, runs.rows[r], limit_c, r));
+  }
+  std::string note =
+      "(" + std::to_string(trials.size()) + (trials.size() == 1 ? " trial" : " trials");
+  if (limits.empty())
+    note += ", an iteration limit per run)";
+  else if (limits.size() == 1)
+    note += ", " + svg::number(*limits.begin(), 3) + " s per run)";
+  else
+    note += ", " + svg::number(*limits.begin(), 3) + " to " + svg::number(*limits.rbegin(), 3) +
+            " s per run)";
+  return note;
+}
+
 /// values.svg and, if the upper_bound column has any value, ratio.svg from the runs CSV;
 /// returns whether it drew ratio.svg.
 inline bool plot_runs(const CsvFile& f, const KnownNames& known, const EmitFigure& emit) {
@@ -285,18 +307,20 @@ inline bool plot_runs(const CsvFile& f, const KnownNames& known, const EmitFigur
     }
     return out;
   };
-  emit("values.svg", svg::box_figure("Success probability of the returned policy", panels(values),
-                                     "exact success probability", 0, 1));
+  const std::string note = " " + grid_note(f);
+  emit("values.svg", svg::box_figure("Success probability of the returned policy" + note,
+                                     panels(values), "exact success probability", 0, 1));
   if (any_bound) {
-    emit("ratio.svg", svg::box_figure("Value over the oracle upper bound", panels(ratios),
+    emit("ratio.svg", svg::box_figure("Value over the oracle upper bound" + note, panels(ratios),
                                       "value / upper bound", 0, std::ceil(max_ratio * 10) / 10));
   }
   return any_bound;
 }
 
 /// anytime.svg from the trace CSV: per (env, algorithm) the median over runs of the best value
-/// so far, with the interquartile band, against time.
-inline void plot_trace(const CsvFile& f, const KnownNames& known, const EmitFigure& emit) {
+/// so far, with the interquartile band, against time. `note` ends the title (grid_note).
+inline void plot_trace(const CsvFile& f, const KnownNames& known, const EmitFigure& emit,
+                       const std::string& note = {}) {
   const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm"),
                     trial_c = f.column("trial"), s_c = f.column("seconds"),
                     value_c = f.column("value");
@@ -344,7 +368,8 @@ inline void plot_trace(const CsvFile& f, const KnownNames& known, const EmitFigu
     }
     panels.push_back(std::move(panel));
   }
-  emit("anytime.svg", svg::line_figure("Anytime value: median over trials (band: quartiles)",
+  emit("anytime.svg", svg::line_figure("Anytime value: median over trials (band: quartiles)" +
+                                           (note.empty() ? std::string() : " " + note),
                                        panels, "seconds", "success probability", 0, 1));
 }
 

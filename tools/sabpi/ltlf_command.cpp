@@ -119,6 +119,16 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("formula", opt->formula, "the LTLf formula (quote it)")->required();
+  cmd->footer(
+      "Operators, tightest first (docs/ltlf.md):\n"
+      "  --syntax standard (the default):\n"
+      "    prefix         !  X (strong next)  WX (weak next)  F (eventually)  G (always)\n"
+      "    binary, right  U (until)  R (release)  W (weak until)\n"
+      "    n-ary          & or && (and), then | or || (or)\n"
+      "    right          -> (implies), then <-> (equivalence)\n"
+      "    constants      true  false;  atoms [a-z_][a-z0-9_]*;  ( ) group\n"
+      "  --syntax spot (Spot's ltlf2dfa, the LTLf synthesis datasets): the same, except\n"
+      "    X is weak next, X[!] strong next (WX is an error), and 1, 0 are constants too");
   return [opt] {
     const auto syntax =
         opt->syntax == "spot" ? sabpi::ltlf::Syntax::spot : sabpi::ltlf::Syntax::standard;

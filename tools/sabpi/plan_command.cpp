@@ -328,63 +328,69 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       ->capture_default_str();
   auto* prior_seed = cmd->add_option("--prior-seed", opt->prior_seed,
                                      "randomise the prior: each hidden boolean uniform in "
-                                     "[0.05, 0.95] from this seed")
+                                     "[0.05, 0.95] from this seed (default: none, the fixed "
+                                     "prior of --prior)")
                          ->check(at_least(0));
   cmd->add_option("--prior", opt->prior,
-                  "paper: the paper's fixed prior (Rock-Sample [0.5, 0.6, 0.7]); paper-b: "
-                  "Rock-Sample's second, [0.2, 0.4, 0.9]")
+                  "the fixed prior. paper: the paper's (door-key 1/3 per key, fork 0.5 per "
+                  "passage, rock-sample [0.5, 0.6, 0.7], fire-detection [0.35, 0.84, 0.89]); "
+                  "paper-b: rock-sample's second, [0.2, 0.4, 0.9]")
       ->check(CLI::IsMember({"paper", "paper-b"}))
+      ->default_str("paper")
       ->excludes(prior_seed);
   cmd->add_option("--seed", opt->seed, "seed of the planner (and of --evaluate)")
       ->check(at_least(0))
       ->capture_default_str();
   cmd->add_option("--iterations", opt->iterations,
-                  "stop after this many iterations (with --time: whichever comes first)")
+                  "stop after this many iterations (with --time: whichever comes first; "
+                  "default: no iteration limit)")
       ->check(at_least(0));
   cmd->add_option("--time", opt->seconds,
                   "stop after this many seconds (default " + number(default_seconds) +
                       " when --iterations is not given either)")
       ->check(finite_non_negative);
-  cmd->add_option("--k", opt->params.k, "Explore steps per selected subtree")
-      ->check(at_least(0))
+  cmd->add_option("--k", opt->params.k, "Explore steps per selected subtree (0 is invalid)")
+      ->check(at_least(1))
       ->default_str(std::to_string(defaults.k));
-  cmd->add_option("--c", opt->params.c, "UCB-ST exploration constant")
+  cmd->add_option("--c", opt->params.c, "UCB-ST exploration constant (finite, >= 0)")
       ->default_str(number(defaults.c));
-  cmd->add_option("--t-prop", opt->params.t_prop, "longest duration of one control, seconds")
+  cmd->add_option("--t-prop", opt->params.t_prop,
+                  "longest duration of one control, seconds (>= --dt)")
       ->default_str(number(defaults.t_prop));
-  cmd->add_option("--dt", opt->params.dt, "integration step, seconds")
+  cmd->add_option("--dt", opt->params.dt, "integration step, seconds (> 0)")
       ->default_str(number(defaults.dt));
   cmd->add_option("--nn-approximation", opt->params.nn_approximation,
                   "the Explore step's node may be up to 1 + this times farther than the nearest "
-                  "(0: exact nearest neighbour)")
+                  "(>= 0; 0: exact nearest neighbour)")
       ->default_str(number(defaults.nn_approximation));
   cmd->add_option("--target", opt->target, "stop once the value reaches this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--evaluate", opt->evaluate,
                   "check the policy by this many Monte-Carlo executions; status 1 if any "
-                  "leaves the policy")
+                  "leaves the policy (default: none, no check)")
       ->check(at_least(1));
-  cmd->add_option("--max-nodes", opt->max_nodes, "stop once the tree has this many nodes")
+  cmd->add_option("--max-nodes", opt->max_nodes,
+                  "stop once the tree has this many nodes (default: no cap)")
       ->check(at_least(1));
   cmd->add_option("--max-memory", opt->max_megabytes,
-                  "stop once the tree and beliefs take this many MiB")
+                  "stop once the tree and beliefs take this many MiB (default: no cap)")
       ->check(at_least(1));
   cmd->add_option("--report", opt->report, "text: a few lines; json: one JSON object")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   cmd->add_option("--policy-json", opt->policy_json,
-                  "write the policy to this file (docs/policy-json.md)");
+                  "write the policy to this file (docs/policy-json.md; default: none)");
   cmd->add_option("--svg", opt->svg,
                   "draw the workspace and the policy's trajectories, one colour per branch "
                   "(observation outcomes), to this SVG file; 3-D problems get a top and a side "
                   "view; at most " +
                       std::to_string(sabpi::cli::svg::max_branches) +
-                      " branches, the most probable");
+                      " branches, the most probable (default: none)");
   cmd->add_option("--svg-tree", opt->svg_tree,
                   "draw the policy tree (beliefs, values, outcome probabilities) to this SVG "
-                  "file");
-  cmd->add_flag("--quiet,-q", opt->quiet, "no progress line on stderr");
+                  "file (default: none)");
+  cmd->add_flag("--quiet,-q", opt->quiet, "no progress line on stderr (default: progress shown)");
 
   return [opt] {
     opt->params.seed = opt->seed;
