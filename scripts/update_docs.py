@@ -25,6 +25,7 @@ after `&&`, `|`, `;`) is the --bin directory. Usage:
 import argparse
 import datetime
 import difflib
+import os
 import pathlib
 import re
 import subprocess
@@ -108,7 +109,8 @@ def main():
               file=sys.stderr)
         return 1
     failures, checked, skipped, updated = [], 0, 0, 0
-    stamp = f"(measured {datetime.date.today().isoformat()} at commit {commit()})"
+    stamp = (f"(measured {datetime.date.today().isoformat()} at commit {commit()}, load average "
+             f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
     for path in docs(a.files):
         text = path.read_text()
         lines = text.split("\n")

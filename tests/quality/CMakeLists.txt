@@ -7,6 +7,7 @@
 #                            source file starts with its SPDX licence line
 #   quality.docs_standalone  README, docs/, include/, tools/ cite no document outside the repo
 #   quality.docs_outputs     the deterministic command outputs quoted in the docs are current
+#   quality.viz_layer        only the umbrella includes viz/; viz/ includes no tool header
 #   quality.sanitizers       a nested ASan+UBSan build (<build>/sanitize) runs the doctest suite
 #   quality.doxygen          the API reference (the `docs` target) builds without a warning
 set(_strict -std=c++20 -Wall -Wextra -Wpedantic -Werror -fdiagnostics-color=never)
@@ -82,6 +83,12 @@ add_test(NAME quality.docs_standalone
          COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P
                  "${PROJECT_SOURCE_DIR}/cmake/CheckStandalone.cmake")
 set_tests_properties(quality.docs_standalone PROPERTIES LABELS quality)
+
+# The pictures (include/sabpi/viz) sit above the rest of the library and below nothing in it.
+add_test(NAME quality.viz_layer
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P
+                 "${PROJECT_SOURCE_DIR}/cmake/CheckVizLayer.cmake")
+set_tests_properties(quality.viz_layer PROPERTIES LABELS quality)
 
 # The command outputs quoted in the docs are what the commands print now: scripts/update_docs.py
 # reruns every deterministic one (fixed seeds and iteration budgets; time figures masked) and
