@@ -201,7 +201,12 @@ inline std::string line_figure(std::string_view title, const std::vector<LinePan
       outline.insert(outline.end(), upper.rbegin(), upper.rend());
       c.polygon(outline, s.color, 0.15);
     }
-    for (const Series& s : panel.series) c.polyline(to_px(s.points), s.color, 2);
+    // Earlier series are drawn wider, so that curves that coincide (e.g. all at 0) show as
+    // nested stripes instead of the last one hiding the others.
+    const std::size_t n = panel.series.size();
+    for (std::size_t k = 0; k < n; ++k)
+      c.polyline(to_px(panel.series[k].points), panel.series[k].color,
+                 2 + 2.5 * static_cast<double>(n - 1 - k));
   }
   double x = 20;
   const double y = layout.height(30) - 18;
