@@ -291,7 +291,7 @@ TEST_SUITE("cli") {
       CHECK(bad.empty());
     }
     // The checker itself: it flags an option without a default, and passes the three kinds.
-    CHECK(entries_without_default("Options:\n  --a UINT:INT>=0  no default here\n").size() == 1);
+    CHECK(entries_without_default("Options:\n  --a UINT:INT>=0     a limit\n").size() == 1);
     CHECK(entries_without_default("Options:\n  --a UINT:INT>=0=3  three\n  --b TEXT REQUIRED"
                                   "  b\n  --c TEXT  c (default: none)\n")
               .empty());
