@@ -178,6 +178,21 @@ TEST_SUITE("render") {
   }
 #endif
 
+  TEST_CASE("names keep off the markers: a name over a stop's dot moves down a line") {
+    // A name is 11 px tall from its baseline up; a dot of radius 4.5 at (100, 100) blocks
+    // baselines within 11 px of 103. The first free baseline below is 103 + 11 = 114.
+    svg::detail::Labels labels;
+    labels.block(100, 100, 4.5);
+    const auto at = labels.place("rock0", 100, 103);
+    REQUIRE(at.has_value());
+    CHECK(at->first == doctest::Approx(100));
+    CHECK(at->second == doctest::Approx(114));
+    // Far from the dot, a name stays where it was asked to go.
+    const auto far = labels.place("rock1", 300, 103);
+    REQUIRE(far.has_value());
+    CHECK(far->second == doctest::Approx(103));
+  }
+
   TEST_CASE("branches: probabilities multiply along the path, most probable first") {
     // Root acts; outcome a (0.3) stops with 0.5 accepted; outcome b (0.7) acts once more and
     // stops with 1: branches b (0.7, S 1) then a (0.3, S 0.5), value 0.3 * 0.5 + 0.7 = 0.85.
