@@ -57,7 +57,8 @@ TEST_SUITE("bench_cli") {
     const std::string svg = read_all(out / "anytime.svg");
     // The panel spans y = 90 .. 320 px (svg_plot.hpp's Layout) over values -0.03 .. 1.03, so 0
     // is at 320 - 230 * 0.03 / 1.06 = 313.49 px, 6.5 px above the frame.
-    const std::regex line(R"(<polyline fill="none" stroke="([^"]+)" stroke-width="([0-9.]+)"[^>]*points="([^"]+)")");
+    const std::regex line(
+        R"re(<polyline fill="none" stroke="([^"]+)" stroke-width="([0-9.]+)"[^>]*points="([^"]+)")re");
     std::vector<double> widths;
     for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator();
          ++it) {
