@@ -1,9 +1,10 @@
-// The pictures of `sabpi plan --svg` and `--svg-tree` (tools/sabpi/policy_svg.hpp), rendered
+// SPDX-License-Identifier: MIT
+// The pictures of `sabpi plan --svg` and `--svg-tree` (include/sabpi/viz/policy_svg.hpp), rendered
 // with rsvg-convert and decoded: for each environment the picture must not be blank, must be
 // of bounded size and must show the obstacle colour and, where the policy branches, at least
 // two branch colours. rsvg-convert's --export-id renders the workspace panels alone, so the
 // legend's swatches (which carry the same colours) cannot make a check pass. The colours are
-// policy_svg.hpp's constants; the number of branches comes from the policy's JSON file.
+// viz/policy_svg.hpp's constants; the number of branches comes from the policy's JSON file.
 //
 // rsvg-convert is found by CMake (SABPI_RSVG_CONVERT) and zlib decodes the PNGs
 // (SABPI_HAVE_ZLIB); a missing one fails these tests and says to run scripts/install-deps.sh.
@@ -18,8 +19,9 @@
 
 #include <sabpi/benchmarks/fork.hpp>
 
+#include <sabpi/viz/policy_svg.hpp>
 #include "cli/sabpi_process.hpp"
-#include "policy_svg.hpp"
+#include "package/drawn_problem.hpp"
 #if SABPI_HAVE_ZLIB
 #include "render/png.hpp"
 #endif
@@ -28,7 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace sabpi::test;  // NOLINT: a test file
-namespace svg = sabpi::cli::svg;
+namespace svg = sabpi::viz;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -145,11 +147,51 @@ TEST_SUITE("render") {
     // gives a policy that observes and branches within 300 iterations.
     check_environment({"fire-detection", "--iterations 300 --prior-seed 2", true, true});
   }
+  TEST_CASE(
+      "a consumer's own problem (tests/package/drawn_problem.hpp): its regions, obstacle, "
+      "battery, branches") {
+    if (!have_renderer()) return;
+    const consumer::Drawn drawn = consumer::draw_labs();
+    CHECK(drawn.value == doctest::Approx(0.9));  // the beacon's accuracy
+    const fs::path a = scratch("render_consumer.svg"), b = scratch("render_consumer_tree.svg");
+    std::ofstream(a) << drawn.workspace;
+    std::ofstream(b) << drawn.tree;
+    const Image panel = render(a, "workspace-top");
+    CHECK(panel.count(svg::panel_background, 1) > 30'000);
+    // The block [3.5, 4.5] x [1.5, 2.5] at 44 px per metre: about 44 x 44 px of obstacle.
+    CHECK(panel.count(svg::obstacle_color) > 1500);
+    CHECK(panel.count(svg::obstacle_color) < 2500);
+    CHECK(panel.count(svg::start_color) > 30);
+    // The beacon says which lab is open: two branches, both drawn.
+    CHECK(branch_colours(panel, 2, 150) == 2);
+    // The battery is printed: at the start, and at each of the two stops.
+    CHECK(drawn.workspace.find("battery 1 at the start") != std::string::npos);
+    const Image tree = render(b);
+    CHECK(tree.non_white() > 2000);
+    CHECK(branch_colours(tree, 2, 40) == 2);
+    // The caption of this small tree is not clipped: the picture is wider than its text.
+    CHECK(tree.width >= 600);
+  }
 #else
   TEST_CASE("plan --svg renders") {
     have_renderer();
   }
 #endif
+
+  TEST_CASE("names keep off the markers: a name over a stop's dot moves down a line") {
+    // A name is 11 px tall from its baseline up; a dot of radius 4.5 at (100, 100) blocks
+    // baselines within 11 px of 103. The first free baseline below is 103 + 11 = 114.
+    svg::detail::Labels labels;
+    labels.block(100, 100, 4.5);
+    const auto at = labels.place("rock0", 100, 103);
+    REQUIRE(at.has_value());
+    CHECK(at->first == doctest::Approx(100));
+    CHECK(at->second == doctest::Approx(114));
+    // Far from the dot, a name stays where it was asked to go.
+    const auto far = labels.place("rock1", 300, 103);
+    REQUIRE(far.has_value());
+    CHECK(far->second == doctest::Approx(103));
+  }
 
   TEST_CASE("branches: probabilities multiply along the path, most probable first") {
     // Root acts; outcome a (0.3) stops with 0.5 accepted; outcome b (0.7) acts once more and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// The benchmark environments and planning algorithms of the `sabpi` tool, shared by `plan`
@@ -47,7 +48,8 @@ namespace sabpi::cli {
 
 /// What an environment's problem depends on besides its name.
 struct EnvOptions {
-  /// Randomise the prior (DESIGN §5): each hidden boolean uniform in [0.05, 0.95] from this.
+  /// Randomise the prior (docs/benchmarks.md): each hidden boolean uniform in [0.05, 0.95] from
+  /// this.
   std::optional<std::uint64_t> prior_seed;
   /// "paper", "paper-b" (Rock-Sample's second prior) or empty: the paper's fixed prior.
   std::string prior;
