@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "sabpi/tree/chunked_vector.hpp"
+
 namespace sabpi {
 
 using NodeId = std::uint32_t;
@@ -59,6 +61,9 @@ enum class TerminalStorage { keep, drop };
 /// are stored contiguously: add them right after `add_action`, before any other node (so the
 /// next action's first child ends the range). Visit counts (N(n), N(n, a)) are kept for bandit
 /// selection (`UcbSt`).
+///
+/// Nodes and actions live in chunks (`ChunkedVector`): adding one never copies the others,
+/// so no single addition stalls for the size of the tree, and references to nodes stay valid.
 ///
 /// The terminal value is only needed again when the best action of a node gets worse, which
 /// never happens when nodes only gain actions and the backup is monotone (expectation, worst
@@ -170,9 +175,7 @@ class AndOrTree {
     return {actions_[a].first_child, end};
   }
 
-  std::size_t memory_bytes() const {
-    return nodes_.capacity() * sizeof(Node) + actions_.capacity() * sizeof(Action);
-  }
+  std::size_t memory_bytes() const { return nodes_.memory_bytes() + actions_.memory_bytes(); }
 
  private:
   void recompute(NodeId id) {
@@ -191,8 +194,8 @@ class AndOrTree {
       }
   }
 
-  std::vector<Node> nodes_;
-  std::vector<Action> actions_;
+  ChunkedVector<Node> nodes_;
+  ChunkedVector<Action> actions_;
 };
 
 }  // namespace sabpi
