@@ -56,11 +56,16 @@ struct SolverParams {
   }
 };
 
-/// When to stop. Every limit is optional; the first one reached stops the solve.
+/// When to stop. Every limit is optional; the first one reached stops the solve. A solve
+/// also stops by itself when the value reaches 1 (`target`: nothing beats a sure success) and
+/// when no node can grow any more (`exhausted`).
 struct Limits {
   double seconds = std::numeric_limits<double>::infinity();
+  /// Iterations that grew the tree: an iteration whose selected subtree had no node to grow
+  /// (an empty one) does not count, unless 1000 empty ones come in a row.
   std::uint64_t iterations = std::numeric_limits<std::uint64_t>::max();
-  /// Stop once the value reaches this (within 1e-9, so 1.0 is reachable in floating point).
+  /// Stop once the value reaches this (within 1e-9, so 1.0 is reachable in floating point);
+  /// values above 1 act as 1.
   double target_value = std::numeric_limits<double>::infinity();
   std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
   std::size_t max_bytes = std::numeric_limits<std::size_t>::max();
@@ -98,11 +103,11 @@ inline std::chrono::steady_clock::time_point deadline_of(
 }
 
 /// The first limit reached before the next iteration of an anytime solve, if any, checked
-/// in the order target, iterations, stop request, time, nodes, memory.
+/// in the order target (the limit's, or 1), iterations, stop request, time, nodes, memory.
 inline std::optional<StopReason> limit_reached(const Limits& limits, std::uint64_t done,
                                                double value, std::size_t nodes, std::size_t bytes,
                                                std::chrono::steady_clock::time_point deadline) {
-  if (value >= limits.target_value - 1e-9) return StopReason::target;
+  if (value >= std::min(limits.target_value, 1.0) - 1e-9) return StopReason::target;
   if (done >= limits.iterations) return StopReason::iterations;
   if (limits.stop.stop_requested()) return StopReason::stop_request;
   if (std::chrono::steady_clock::now() >= deadline) return StopReason::time;
@@ -256,15 +261,21 @@ class BeliefTreePlanner {
     node_cap_ = limits.max_nodes;
     deadline_ = deadline_of(limits, start);
     StopReason reason = StopReason::iterations;
-    std::uint64_t done = 0;
+    std::uint64_t done = 0;       // iterations that count against limits.iterations
+    std::uint64_t empty_run = 0;  // empty iterations in a row
     for (;;) {
       if (const auto r =
               limit_reached(limits, done, value(), tree_.num_nodes(), memory_bytes(), deadline_)) {
         reason = *r;
         break;
       }
+      last_was_empty_ = false;
       const bool more = iterate_until(deadline_);
-      ++done;
+      // An empty iteration (no node of the selected subtree could grow) costs a selection
+      // only; counting it would let a policy whose own nodes are all done use up the limit.
+      // A long run of them counts, so that a selection that never finds a node still ends.
+      empty_run = last_was_empty_ ? empty_run + 1 : 0;
+      if (!last_was_empty_ || empty_run > max_uncounted_empty) ++done;
       if (progress) progress({stats_.iterations, tree_.num_nodes(), value(), elapsed()});
       if (!more) {
         reason = StopReason::exhausted;
@@ -334,6 +345,7 @@ class BeliefTreePlanner {
     }
     ++stats_.iterations;
     if (expander_.size() == 0) {
+      last_was_empty_ = true;
       refresh_value();
       return any_expandable();
     }
@@ -457,6 +469,8 @@ class BeliefTreePlanner {
   };
   std::unordered_map<ModeKey, std::uint32_t, ModeKeyHash> mode_of_;
   double value_ = 0;
+  bool last_was_empty_ = false;  ///< the last iteration had no node to grow
+  static constexpr std::uint64_t max_uncounted_empty = 1000;
   std::size_t node_cap_ = std::numeric_limits<std::size_t>::max();
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };
