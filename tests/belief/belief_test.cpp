@@ -609,4 +609,23 @@ TEST_SUITE("belief") {
             }) == "observation region 'far'.axes");
     }
   }
+
+  TEST_CASE("outcome codes: at most 2^31 joint outcomes, else a validation error") {
+    // Codes are 31 bits (the tree keeps bit 31 as a flag) and any set of observation regions
+    // may be entered on one step: the product of the outcome counts must be <= 2^31. The
+    // model has two two-outcome regions (product 4); 29 more make 2^31, the 32nd overflows.
+    const Environment env = two_rocks();
+    Model m = rock_model(env);
+    REQUIRE(m.observation_regions().size() == 2);
+    const auto region = box({0, 1}, {5.0, 5.0}, {6.0, 6.0});
+    for (int i = 0; i < 29; ++i)
+      CHECK_NOTHROW(m.add_observation_region("s" + std::to_string(i), region,
+                                             sabpi::boolean_sensor(env, 0, 0.8)));
+    CHECK(m.observation_regions().size() == 31);
+    CHECK(field_of([&] {
+            m.add_observation_region("one too many", region, sabpi::boolean_sensor(env, 0, 0.8));
+          }) == "observation regions");
+    CHECK(m.observation_regions().size() == 31);
+    static_assert(sabpi::max_outcome_codes == std::uint64_t{1} << 31);
+  }
 }

@@ -107,6 +107,15 @@ class PoHmm {
     model.validate(environment_.size(), "observation region '" + name + "'");
     detail::require(observation_.size() < 64, "observation regions", observation_.size() + 1,
                     "at most 64");
+    // Any set of regions may be entered on one step: the joint outcomes of all of them must
+    // have distinct codes (e.g. at most 31 regions of two outcomes each).
+    const std::uint64_t n = std::max<std::size_t>(model.num_outcomes(), 1);
+    detail::require(outcome_codes_ <= max_outcome_codes / n, "observation regions",
+                    observation_.size() + 1,
+                    "too many observation outcomes: the product of the regions' outcome counts "
+                    "must be at most 2^31 (outcome codes are 31 bits), region '" +
+                        name + "' makes it " + detail::to_text(outcome_codes_ * n));
+    outcome_codes_ *= n;
     observation_.push_back({std::move(name), std::move(region), std::move(model)});
     return observation_.size() - 1;
   }
@@ -409,7 +418,8 @@ class PoHmm {
   std::vector<BeliefId> next_same_hash_;
   std::vector<BeliefEntry> scratch_;
   std::vector<ObservationOutcome> staged_;
-  std::vector<double> distance_;  ///< per automaton state, see compute_distances
+  std::vector<double> distance_;     ///< per automaton state, see compute_distances
+  std::uint64_t outcome_codes_ = 1;  ///< product of the observation regions' outcome counts
 };
 
 }  // namespace sabpi

@@ -133,7 +133,13 @@ using BeliefId = std::uint32_t;
 /// A set of regions (labeled or observation regions), bit i for region i.
 using RegionMask = std::uint64_t;
 
-/// One outcome of the observations taken at a guard: `code` identifies it during execution.
+/// Outcome codes are below this: 31 bits, the planner's tree keeps bit 31 as the "observed"
+/// flag. A model whose joint outcomes of the observation regions entered on one step could
+/// need more codes must reject itself (`PoHmm::add_observation_region` does).
+inline constexpr std::uint64_t max_outcome_codes = std::uint64_t{1} << 31;
+
+/// One outcome of the observations taken at a guard: `code` identifies it during execution
+/// (a mixed-radix number over the regions observed, below `max_outcome_codes`).
 struct ObservationOutcome {
   std::uint32_t code;
   double probability;
