@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stop_token>
 
 namespace {
 
@@ -149,6 +150,21 @@ TEST_SUITE("evaluation") {
       const auto other = sabpi::evaluate_policy(robot, model, policy, runs, sabpi::Rng(43));
       CHECK(within_4_se(other.success_rate, 0.3, runs));
       CHECK(other.mismatches == 0);
+    }
+    SUBCASE("a stop request ends the evaluation before its next run") {
+      std::stop_source stop;
+      stop.request_stop();
+      const auto none =
+          sabpi::evaluate_policy(robot, model, policy, runs, sabpi::Rng(42), stop.get_token());
+      CHECK(none.runs == 0);
+      CHECK(none.successes == 0);
+      CHECK(none.success_rate == 0.0);
+      // Not requested: the same runs as without a token.
+      const std::stop_source idle;
+      const auto all =
+          sabpi::evaluate_policy(robot, model, policy, runs, sabpi::Rng(42), idle.get_token());
+      CHECK(all.runs == runs);
+      CHECK(all.successes == result.successes);
     }
     SUBCASE("no runs") {
       const auto none = sabpi::evaluate_policy(robot, model, policy, 0, sabpi::Rng(1));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stop_token>
 #include <utility>
 
 #include "sabpi/concepts/concepts.hpp"
@@ -29,14 +30,18 @@ struct MonteCarloResult {
 /// prior, integrates the policy's controls from its start with `dynamics` (never reading a
 /// state stored in the policy), steps the automaton on the true labels, samples each
 /// observation from Z(. | e), and follows the branch the observations select.
+///
+/// A stop request on `stop` ends the evaluation before the next run: `runs` of the result
+/// then counts the runs done, and the rates are over those (the runs done are the same as
+/// the first ones of an uninterrupted evaluation).
 template <Dynamics D, BeliefModelFor<D> M>
 MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
                                  const Policy<typename D::State, typename D::Control>& policy,
-                                 std::size_t runs, Rng rng) {
+                                 std::size_t runs, Rng rng, std::stop_token stop = {}) {
   using State = typename D::State;
   MonteCarloResult result;
-  result.runs = runs;
-  for (std::size_t run = 0; run < runs; ++run) {
+  for (std::size_t run = 0; run < runs; ++run, ++result.runs) {
+    if (stop.stop_requested()) break;
     const std::size_t e = model.sample_environment(rng);
     State x = policy.start();
     RegionMask occupancy = model.occupancy(x);
@@ -74,10 +79,11 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
     else if (model.is_accepting(q))
       ++result.successes;
   }
-  if (runs > 0) {
-    const double p = static_cast<double>(result.successes) / static_cast<double>(runs);
+  if (result.runs > 0) {
+    const double n = static_cast<double>(result.runs);
+    const double p = static_cast<double>(result.successes) / n;
     result.success_rate = p;
-    result.standard_error = std::sqrt(p * (1 - p) / static_cast<double>(runs));
+    result.standard_error = std::sqrt(p * (1 - p) / n);
   }
   return result;
 }
@@ -86,8 +92,9 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
 template <Dynamics D, BeliefModelFor<D> M>
 MonteCarloResult evaluate_policy(const Problem<D, M>& problem,
                                  const Policy<typename D::State, typename D::Control>& policy,
-                                 std::size_t runs, Rng rng) {
-  return evaluate_policy(problem.dynamics, problem.model, policy, runs, std::move(rng));
+                                 std::size_t runs, Rng rng, std::stop_token stop = {}) {
+  return evaluate_policy(problem.dynamics, problem.model, policy, runs, std::move(rng),
+                         std::move(stop));
 }
 
 }  // namespace sabpi
