@@ -17,13 +17,16 @@
 /// given. A setup may return nothing (or an empty `Run`) and use CLI11's own callbacks instead.
 ///
 /// Exit statuses: `exit_success` (0), `exit_failure` (1: a well-formed request that failed),
-/// `exit_usage` (2: bad usage or input). CLI11's parse errors give 2, with CLI11's message and
-/// "run 'sabpi <cmd> --help'" on stderr. A command reports bad input that CLI11 cannot see (a
-/// malformed formula, an unreadable problem file) by throwing `UsageError` (message on stderr,
-/// 2); any other exception gives 1; otherwise the status is what its `Run` returns.
+/// `exit_usage` (2: bad usage or input), `exit_interrupted` (130: ended by SIGINT or SIGTERM,
+/// with the best result so far written and reported; atomic_file.hpp). CLI11's parse errors give 2,
+/// with CLI11's message and "run 'sabpi <cmd> --help'" on stderr. A command reports bad input that
+/// CLI11 cannot see (a malformed formula, an unreadable problem file) by throwing `UsageError`
+/// (message on stderr, 2); any other exception gives 1; otherwise the status is what its `Run`
+/// returns.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <functional>
 #include <ostream>
 #include <stdexcept>
@@ -40,6 +43,9 @@ inline constexpr int exit_success = 0;
 inline constexpr int exit_failure = 1;
 /// Bad usage or bad input: an unknown option, a malformed formula or problem file.
 inline constexpr int exit_usage = 2;
+
+/// Ended by SIGINT or SIGTERM (128 + SIGINT, as shells report Ctrl-C).
+inline constexpr int exit_interrupted = 130;
 
 /// Thrown by a command for bad usage or input: its message goes to stderr, the status is 2.
 class UsageError : public std::runtime_error {
@@ -94,6 +100,10 @@ class Registry {
         bound.push_back({find_subcommand(app, entry->name), std::move(run)});
       }
       if (!bound.empty()) app.require_subcommand(1);
+      if (const std::string unknown = unknown_option(app, argc, argv); !unknown.empty()) {
+        err << unknown;
+        return exit_usage;
+      }
       try {
         app.parse(argc, argv);
       } catch (const CLI::ParseError& e) {
@@ -119,6 +129,68 @@ class Registry {
     std::string name;
     Setup setup;
   };
+
+  // The first option in argv that the subcommand it follows (or an ancestor) does not have,
+  // as a message naming the closest valid option; "" when all are known. Checked before
+  // CLI11 parses, which would report a missing required option instead of the typo.
+  static std::string unknown_option(CLI::App& app, int argc, const char* const* argv) {
+    CLI::App* at = &app;
+    std::string path = app.get_name();
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--") return {};
+      if (arg.size() < 2 || arg[0] != '-') {
+        for (CLI::App* sub : at->get_subcommands([](CLI::App*) { return true; }))
+          if (sub->get_name() == arg) {
+            at = sub;
+            path += ' ' + arg;
+            break;
+          }
+        continue;
+      }
+      if (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.') continue;  // -1
+      // "--name=value" and "-abc" (grouped short flags: the first names the option)
+      const std::string name = arg[1] == '-' ? arg.substr(0, arg.find('=')) : arg.substr(0, 2);
+      std::string closest;
+      std::size_t best = std::string::npos;
+      bool known = false;
+      for (const CLI::App* a = at; a != nullptr && !known; a = a->get_parent()) {
+        for (const CLI::Option* o : a->get_options()) {
+          std::vector<std::string> names;
+          for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
+          for (const std::string& s : o->get_snames()) names.push_back("-" + s);
+          for (const std::string& n : names) {
+            if (n == name) known = true;
+            const std::size_t d = edit_distance(n, name);
+            if (d < best) {
+              best = d;
+              closest = n;
+            }
+          }
+        }
+      }
+      if (known) continue;
+      return path + ": unknown option '" + name + "'" +
+             (closest.empty() ? std::string() : " (did you mean '" + closest + "'?)") + "\nrun '" +
+             path + " --help'\n";
+    }
+    return {};
+  }
+
+  static std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+        diagonal = up;
+      }
+    }
+    return row[b.size()];
+  }
 
   // Registration order across translation units is unspecified: sort, so help is stable.
   std::vector<const Entry*> sorted_entries() const {

@@ -2,6 +2,7 @@
 // folder (command_registry.hpp); this file only hands the arguments to the registry.
 #include <iostream>
 
+#include "atomic_file.hpp"
 #include "command_registry.hpp"
 
 #ifndef SABPI_VERSION
@@ -9,5 +10,6 @@
 #endif
 
 int main(int argc, char** argv) {
+  sabpi::cli::install_signal_handlers();
   return sabpi::cli::registry().run(argc, argv, SABPI_VERSION, std::cout, std::cerr);
 }

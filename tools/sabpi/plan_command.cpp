@@ -29,6 +29,7 @@
 #include <sabpi/random/rng.hpp>
 #include <sabpi/solver/sabpi.hpp>
 
+#include "atomic_file.hpp"
 #include "command_registry.hpp"
 #include "environments.hpp"
 #include "policy_svg.hpp"
@@ -57,26 +58,6 @@ struct PlanOptions {
   std::string svg;       // the workspace with the policy's trajectories
   std::string svg_tree;  // the policy tree
   bool quiet = false;
-};
-
-// SIGINT during a solve asks the solver to stop after the current iteration (the anytime
-// result is still reported); a second SIGINT terminates as usual.
-volatile std::sig_atomic_t interrupted = 0;
-
-extern "C" void on_interrupt(int) {
-  interrupted = 1;
-  std::signal(SIGINT, SIG_DFL);
-}
-
-class InterruptGuard {
- public:
-  InterruptGuard() : previous_(std::signal(SIGINT, on_interrupt)) { interrupted = 0; }
-  ~InterruptGuard() { std::signal(SIGINT, previous_ == SIG_ERR ? SIG_DFL : previous_); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  void (*previous_)(int);
 };
 
 // A ValidationError of SolverParams ("params.t_prop = ...: reason") in terms of the option
@@ -126,16 +107,14 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     throw;  // the built-in problem itself is invalid: a bug, status 1
   }
 
-  // Open the output files before solving, so that a bad path fails in a second, not after
-  // the whole time budget.
-  const auto open_output = [](std::ofstream& file, const std::string& path, const char* what) {
-    if (path.empty()) return;
-    file.open(path, std::ios::out | std::ios::trunc);
-    if (!file)
-      throw std::runtime_error(std::string("cannot write the ") + what + " '" + path +
-                               "': " + std::strerror(errno));
+  // Create the output files (as temporary files beside them, atomic_file.hpp) before
+  // solving, so that a bad path fails in a second, not after the whole time budget, and an
+  // existing file is replaced only by a complete new one.
+  const auto open_output = [](std::optional<sabpi::cli::AtomicFile>& file, const std::string& path,
+                              const char* what) {
+    if (!path.empty()) file.emplace(path, what);
   };
-  std::ofstream policy_file, svg_file, svg_tree_file;
+  std::optional<sabpi::cli::AtomicFile> policy_file, svg_file, svg_tree_file;
   open_output(policy_file, opt.policy_json, "policy file");
   open_output(svg_file, opt.svg, "picture");
   open_output(svg_tree_file, opt.svg_tree, "picture");
@@ -150,37 +129,46 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     limits.max_bytes = *opt.max_megabytes > std::numeric_limits<std::size_t>::max() >> 20
                            ? std::numeric_limits<std::size_t>::max()
                            : *opt.max_megabytes << 20;
-  std::stop_source stop;
-  limits.stop = stop.get_token();
+  // SIGINT or SIGTERM stops the solve after the current iteration, or the evaluation before
+  // its next run; the policy so far is still written and reported (status 130). A second
+  // signal ends the process at once, removing the unfinished files.
+  const sabpi::cli::InterruptWatch watch;
+  limits.stop = watch.token();
 
   sabpi::SolveResult result{};
   {
-    InterruptGuard guard;
     sabpi::cli::ProgressLine line(!opt.quiet);
     result = solver->solve(limits, [&](const sabpi::Progress& p) {
       line.update(p.iteration, p.nodes, p.value, p.seconds);
-      if (interrupted) stop.request_stop();
     });
     line.finish();
   }
 
   const auto policy = solver->policy();
   std::optional<sabpi::MonteCarloResult> mc;
-  if (opt.evaluate > 0) {
+  if (opt.evaluate > 0 && !sabpi::cli::interrupted()) {
     // A stream of its own, derived from the seed: the planner's stream is untouched.
     const sabpi::Rng rng(opt.seed ^ 0x6d6f6e7465636172ULL);
     mc = sabpi::evaluate_policy(solver->problem().dynamics, solver->problem().model, policy,
-                                opt.evaluate, rng);
+                                opt.evaluate, rng, watch.token());
   }
 
-  bool policy_written = true;
-  if (policy_file.is_open()) {
-    sabpi::write_policy_json(policy_file, policy, solver->problem().model);
-    policy_file.close();
-    policy_written = !policy_file.fail();
+  std::vector<std::string> unwritten;  // files that could not be written, with the reason
+  const auto write = [&](std::optional<sabpi::cli::AtomicFile>& file, const std::string& doc) {
+    if (!file) return;
+    try {
+      file->write(doc);
+      file->commit();
+    } catch (const std::exception& e) {
+      unwritten.emplace_back(e.what());
+    }
+  };
+  if (policy_file) {
+    std::ostringstream doc;
+    sabpi::write_policy_json(doc, policy, solver->problem().model);
+    write(policy_file, doc.str());
   }
-  std::vector<std::string> unwritten;  // pictures that could not be written
-  if (svg_file.is_open() || svg_tree_file.is_open()) {
+  if (svg_file || svg_tree_file) {
     const auto& stats = result.statistics;
     const sabpi::cli::svg::PictureInfo info{
         opt.env + ": " + opt.algorithm + " policy, value " + number(policy.value(), 4),
@@ -191,18 +179,13 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
             std::to_string(stats.iterations) + " iterations, " + std::to_string(stats.nodes) +
             " tree nodes, " + number(result.seconds, 3) + " s; policy " +
             std::to_string(policy.size()) + " nodes, upper bound " + number(upper_bound, 4)};
-    const auto write = [&](std::ofstream& file, const std::string& path, const std::string& doc) {
-      if (!file.is_open()) return;
-      file << doc;
-      file.close();
-      if (file.fail()) unwritten.push_back(path);
-    };
-    write(svg_file, opt.svg, sabpi::cli::svg::policy_svg(solver->problem(), policy, info));
-    write(svg_tree_file, opt.svg_tree,
-          sabpi::cli::svg::policy_tree_svg(solver->problem(), policy, info));
+    if (svg_file) write(svg_file, sabpi::cli::svg::policy_svg(solver->problem(), policy, info));
+    if (svg_tree_file)
+      write(svg_tree_file, sabpi::cli::svg::policy_tree_svg(solver->problem(), policy, info));
   }
 
   const auto& stats = result.statistics;
+  const bool interrupted = sabpi::cli::interrupted();
   if (opt.report == "json") {
     nlohmann::ordered_json j;
     j["env"] = opt.env;
@@ -238,6 +221,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
       j["mc_stderr"] = mc->standard_error;
       j["mc_mismatches"] = mc->mismatches;
     }
+    if (interrupted) j["interrupted"] = true;
     if (!opt.policy_json.empty()) j["policy_json"] = opt.policy_json;
     if (!opt.svg.empty()) j["svg"] = opt.svg;
     if (!opt.svg_tree.empty()) j["svg_tree"] = opt.svg_tree;
@@ -262,6 +246,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
                 << number(mc->standard_error, 3) << " (" << mc->runs << " runs, " << mc->mismatches
                 << " mismatches)\n";
     }
+    if (interrupted) std::cout << "interrupted  yes (SIGINT or SIGTERM): the policy so far\n";
     if (!opt.policy_json.empty()) std::cout << "policy       " << opt.policy_json << '\n';
     if (!opt.svg.empty()) std::cout << "picture      " << opt.svg << '\n';
     if (!opt.svg_tree.empty()) std::cout << "tree         " << opt.svg_tree << '\n';
@@ -269,12 +254,9 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
   std::cout.flush();
 
   int status = std::cout ? sabpi::cli::exit_success : sabpi::cli::exit_failure;
-  if (!policy_written) {
-    std::cerr << "sabpi plan: error: could not write the policy file '" << opt.policy_json << "'\n";
-    status = sabpi::cli::exit_failure;
-  }
-  for (const std::string& path : unwritten) {
-    std::cerr << "sabpi plan: error: could not write the picture '" << path << "'\n";
+  if (interrupted) status = sabpi::cli::exit_interrupted;
+  for (const std::string& message : unwritten) {
+    std::cerr << "sabpi plan: error: " << message << '\n';
     status = sabpi::cli::exit_failure;
   }
   if (mc && mc->mismatches > 0) {
@@ -385,7 +367,24 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                   "file");
   cmd->add_flag("--quiet,-q", opt->quiet, "no progress line on stderr");
 
-  return [opt] {
+  return [opt, cmd] {
+    // An option the chosen environment or algorithm would ignore is an error, not a no-op.
+    const auto not_for = [&](const char* option, const std::string& why) {
+      if (cmd->count(option) > 0)
+        throw sabpi::cli::UsageError(std::string(option) + " does not apply: " + why);
+    };
+    if (opt->prior == "paper-b" && opt->env != "rock-sample")
+      throw sabpi::cli::UsageError(
+          "--prior paper-b does not apply: only rock-sample has a "
+          "second prior, " +
+          opt->env + " has one");
+    if (opt->algorithm == "mcts") {
+      const std::string why = "--algorithm mcts grows no RRT and selects with its own UCT";
+      not_for("--k", why);
+      not_for("--c", why);
+      not_for("--nn-approximation", why);
+    }
+    if (opt->algorithm == "rrt") not_for("--c", "--algorithm rrt grows the whole tree, no bandit");
     opt->params.seed = opt->seed;
     try {
       opt->params.validate();

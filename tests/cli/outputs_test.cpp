@@ -1,0 +1,138 @@
+// The tool's outputs survive mistakes and interrupts (docs/reliability.md): a bad path fails
+// before anything is replaced, SIGINT and SIGTERM end with the policy so far written and
+// status 130, and options that do not apply or do not exist are usage errors naming them.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/sabpi_process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace sabpi::test;  // NOLINT: a test file
+
+std::string q(const fs::path& p) {
+  return shell_quote(p.string());
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Temporary files (".<name>.tmp-<pid>-<n>") left in `dir`.
+int temporaries_in(const fs::path& dir) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) ++n;
+  return n;
+}
+
+// Runs `sabpi <args>` in the background, sends `signals` (e.g. "-INT") after `seconds`, and
+// returns the exit status that `wait` reports.
+int run_and_signal(const std::string& args, const std::string& signals, double seconds) {
+  const Run r = run(args + " & pid=$!; sleep " + std::to_string(seconds) + "; for s in " + signals +
+                    "; do kill $s $pid; done; wait $pid; echo $?");
+  return std::stoi(r.out.substr(r.out.find_last_not_of("0123456789\n") + 1));
+}
+
+}  // namespace
+
+TEST_SUITE("cli") {
+  TEST_CASE("plan: an unknown option is named with the closest valid one") {
+    if (!have_cli()) return;
+    const Run r = run("plan --envv door-key 2>&1");
+    CHECK(r.status == 2);
+    CHECK(r.out.find("unknown option '--envv' (did you mean '--env'?)") != std::string::npos);
+    CHECK(r.out.find("--env is required") == std::string::npos);
+    const Run b = run("bench merge --output x.csv a.csv 2>&1");
+    CHECK(b.status == 2);
+    CHECK(b.out.find("unknown option '--output' (did you mean '--out'?)") != std::string::npos);
+    // Values that look like options are left to the option's own check.
+    CHECK(run("plan --env door-key --c -1 --iterations 1 -q 2>&1").out.find("unknown") ==
+          std::string::npos);
+  }
+
+  TEST_CASE("plan: options that do not apply are usage errors naming them") {
+    if (!have_cli()) return;
+    const Run prior = run("plan --env fork --prior paper-b --iterations 1 -q 2>&1");
+    CHECK(prior.status == 2);
+    CHECK(prior.out.find("--prior paper-b does not apply") != std::string::npos);
+    CHECK(run("plan --env rock-sample --prior paper-b --iterations 1 -q >/dev/null").status == 0);
+    const Run k = run("plan --env fork --algorithm mcts --k 5 --iterations 1 -q 2>&1");
+    CHECK(k.status == 2);
+    CHECK(k.out.find("--k does not apply: --algorithm mcts") != std::string::npos);
+    CHECK(run("plan --env fork --algorithm rrt --c 0.5 --iterations 1 -q 2>/dev/null").status == 2);
+  }
+
+  TEST_CASE("plan: a bad output path fails before anything is replaced") {
+    if (!have_cli()) return;
+    const fs::path dir = scratch("outputs_bad_path");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path old = dir / "old.json";
+    std::ofstream(old) << "{\"old\": 1}\n";
+    const Run r = run("plan --env fork --iterations 3 -q --policy-json " + q(old) +
+                      " --svg /nonexistent-dir/x.svg 2>&1");
+    CHECK(r.status == 1);
+    CHECK(r.out.find("/nonexistent-dir/x.svg") != std::string::npos);
+    CHECK(slurp(old) == "{\"old\": 1}\n");
+    CHECK(temporaries_in(dir) == 0);
+    // A successful run replaces it whole.
+    REQUIRE(
+        run("plan --env fork --iterations 3 -q --policy-json " + q(old) + " >/dev/null").status ==
+        0);
+    CHECK(nlohmann::json::parse(slurp(old)).contains("nodes"));
+    CHECK(temporaries_in(dir) == 0);
+  }
+
+  TEST_CASE("plan: SIGINT during --evaluate reports and writes the policy, status 130") {
+    if (!have_cli()) return;
+    const fs::path dir = scratch("outputs_sigint");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path policy = dir / "p.json", report = dir / "report.json";
+    // 10^8 Monte-Carlo runs take minutes: the signal arrives during the evaluation.
+    const int status = run_and_signal(
+        "plan --env door-key --iterations 3 -q --evaluate 100000000 "
+        "--report json --policy-json " +
+            q(policy) + " > " + q(report),
+        "-INT", 1.5);
+    CHECK(status == 130);
+    const auto j = nlohmann::json::parse(slurp(report));
+    CHECK(j["interrupted"] == true);
+    CHECK(j["mc_runs"].get<std::size_t>() < 100000000);
+    const auto p = nlohmann::json::parse(slurp(policy));
+    CHECK(p["value"].get<double>() == j["value"].get<double>());
+    CHECK(temporaries_in(dir) == 0);
+  }
+
+  TEST_CASE("plan: SIGTERM during a solve stops it with the policy so far") {
+    if (!have_cli()) return;
+    const fs::path dir = scratch("outputs_sigterm");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path policy = dir / "p.json", report = dir / "report.json";
+    const int status =
+        run_and_signal("plan --env rock-sample --time 60 -q --report json --policy-json " +
+                           q(policy) + " > " + q(report),
+                       "-TERM", 1.5);
+    CHECK(status == 130);
+    const auto j = nlohmann::json::parse(slurp(report));
+    CHECK(j["stop_reason"] == "stop_request");
+    CHECK(j["seconds"].get<double>() < 30);
+    CHECK(nlohmann::json::parse(slurp(policy))["value"].get<double>() == j["value"].get<double>());
+    // A second signal ends it at once: no policy file, no temporary file.
+    fs::remove(policy);
+    const int twice = run_and_signal(
+        "plan --env rock-sample --time 60 -q --policy-json " + q(policy) + " > /dev/null",
+        "-INT -INT", 1.5);
+    CHECK(twice == 130);
+    CHECK(!fs::exists(policy));
+    CHECK(temporaries_in(dir) == 0);
+  }
+}
