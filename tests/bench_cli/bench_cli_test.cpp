@@ -83,9 +83,9 @@ std::vector<std::string> without_column(const fs::path& p, const std::string& dr
   return lines;
 }
 
-const std::vector<std::string> columns = {"env",        "algorithm",  "trial",  "seed",
-                                          "prior_seed", "time_limit", "value",  "upper_bound",
-                                          "iterations", "nodes",      "seconds"};
+const std::vector<std::string> columns = {
+    "env",         "algorithm",  "trial", "seed",    "prior_seed",      "time_limit", "value",
+    "upper_bound", "iterations", "nodes", "seconds", "iteration_limit", "base_seed",  "version"};
 
 const std::string tiny_grid =
     "bench --envs door-key,fork --algorithms sabpi,rrt --trials 2 "
@@ -217,25 +217,112 @@ TEST_SUITE("bench_cli") {
     }
     const fs::path merged = scratch("merged.csv"), merged_trace = scratch("merged_trace.csv");
     // Inputs in any order.
-    const Run m = run("bench merge " + q(merged) + " " + q(shards[1]) + " " + q(shards[0]));
+    const Run m = run("bench merge -o " + q(merged) + " " + q(shards[1]) + " " + q(shards[0]));
     INFO("merge: ", m.out);
     REQUIRE(m.status == 0);
     CHECK(read_csv(merged).header == columns);
     CHECK(without_column(merged, "seconds") == without_column(all, "seconds"));
     REQUIRE(
-        run("bench merge " + q(merged_trace) + " " + q(traces[0]) + " " + q(traces[1])).status ==
+        run("bench merge -o " + q(merged_trace) + " " + q(traces[0]) + " " + q(traces[1])).status ==
         0);
     CHECK(without_column(merged_trace, "seconds") == without_column(all_trace, "seconds"));
 
     // A run in two inputs is rejected.
-    const Run dup = run("bench merge " + q(scratch("dup.csv")) + " " + q(shards[0]) + " " +
+    const Run dup = run("bench merge -o " + q(scratch("dup.csv")) + " " + q(shards[0]) + " " +
                         q(shards[0]) + " 2>&1");
     CHECK(dup.status == 2);
     CHECK(dup.out.find("duplicate") != std::string::npos);
     // So is a mix of a runs CSV and a trace.
-    CHECK(run("bench merge " + q(scratch("mix.csv")) + " " + q(shards[0]) + " " + q(traces[1]) +
+    CHECK(run("bench merge -o " + q(scratch("mix.csv")) + " " + q(shards[0]) + " " + q(traces[1]) +
               " 2>/dev/null")
               .status == 2);
+  }
+
+  TEST_CASE("bench merge: the output is required, never an input, settings must agree") {
+    if (!have_cli()) return;
+    std::vector<fs::path> shards;
+    for (int i = 1; i <= 2; ++i) {
+      shards.push_back(scratch("guard" + std::to_string(i) + ".csv"));
+      REQUIRE(run(tiny_grid + " --shard " + std::to_string(i) + "/2 --csv " + q(shards.back()))
+                  .status == 0);
+    }
+    const std::string first = slurp(shards[0]);
+    // The old mistake: the output name forgotten, the first shard taken for it.
+    const Run forgot = run("bench merge " + q(shards[0]) + " " + q(shards[1]) + " 2>&1");
+    CHECK(forgot.status == 2);
+    CHECK(forgot.out.find("the output is required") != std::string::npos);
+    CHECK(slurp(shards[0]) == first);
+    const Run self =
+        run("bench merge -o " + q(shards[0]) + " " + q(shards[0]) + " " + q(shards[1]) + " 2>&1");
+    CHECK(self.status == 2);
+    CHECK(self.out.find("is also an input") != std::string::npos);
+    CHECK(slurp(shards[0]) == first);
+    // A shard run with another iteration limit, or another base seed: refused.
+    const fs::path other = scratch("guard_other.csv");
+    REQUIRE(run("bench --envs door-key,fork --algorithms sabpi,rrt --trials 2 --iterations 4 -q "
+                "--shard 2/2 --csv " +
+                q(other))
+                .status == 0);
+    const Run mixed = run("bench merge -o " + q(scratch("guard_out.csv")) + " " + q(shards[0]) +
+                          " " + q(other) + " 2>&1");
+    CHECK(mixed.status == 2);
+    CHECK(mixed.out.find("iteration_limit '4'") != std::string::npos);
+    CHECK(!fs::exists(scratch("guard_out.csv")));
+    REQUIRE(run(tiny_grid + " --base-seed 9 --shard 2/2 --csv " + q(other)).status == 0);
+    CHECK(run("bench merge -o " + q(scratch("guard_out.csv")) + " " + q(shards[0]) + " " +
+              q(other) + " 2>&1")
+              .out.find("base_seed") != std::string::npos);
+    // Files of sabpi 0.1 (no settings columns) still merge and plot.
+    const fs::path v1 = scratch("guard_v1.csv");
+    std::ofstream(v1) << "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,"
+                         "iterations,nodes,seconds\nfork,sabpi,0,1,2,1,0.5,0.9,10,100,1.0\n";
+    CHECK(run("bench merge -o " + q(scratch("guard_v1_out.csv")) + " " + q(v1) + " >/dev/null")
+              .status == 0);
+    CHECK(slurp(scratch("guard_v1_out.csv")) == slurp(v1));
+  }
+
+  TEST_CASE("bench plot: values outside [0, 1], unknown envs and empty CSVs are errors") {
+    if (!have_cli()) return;
+    const std::string head =
+        "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,"
+        "seconds,iteration_limit,base_seed,version\n";
+    struct Case {
+      const char* name;
+      std::string rows;
+      const char* message;
+    };
+    for (const Case& c :
+         {Case{"value", "fork,sabpi,0,1,2,,1.7,0.9,10,100,1.0,10,1,x\n", "not a probability"},
+          Case{"bound", "fork,sabpi,0,1,2,,0.5,-0.1,10,100,1.0,10,1,x\n", "not a probability"},
+          Case{"env", "forks,sabpi,0,1,2,,0.5,0.9,10,100,1.0,10,1,x\n", "unknown env 'forks'"},
+          Case{"empty", "", "no rows"}}) {
+      CAPTURE(c.name);
+      const fs::path csv = scratch(std::string("plot_bad_") + c.name + ".csv"),
+                     out = scratch(std::string("plot_bad_") + c.name);
+      fs::remove_all(out);
+      std::ofstream(csv) << head << c.rows;
+      const Run r = run("bench plot --csv " + q(csv) + " --out " + q(out) + " 2>&1");
+      INFO("output: ", r.out);
+      CHECK(r.status == 2);
+      CHECK(r.out.find(c.message) != std::string::npos);
+      CHECK(!fs::exists(out / "values.svg"));
+    }
+  }
+
+  TEST_CASE("bench: SIGINT ends the grid with the finished runs written, status 130") {
+    if (!have_cli()) return;
+    const fs::path csv = scratch("interrupted.csv");
+    fs::remove(csv);
+    // Runs of 1 s each; the signal comes during the third.
+    const Run r =
+        run("bench --envs fork --algorithms sabpi --trials 5 --time 1 --no-bound -q "
+            "--csv " +
+            q(csv) + " & pid=$!; sleep 2.5; kill -INT $pid; wait $pid; echo $?");
+    CHECK(r.out == "130\n");
+    const Csv c = read_csv(csv);
+    CHECK(c.header == columns);
+    CHECK(c.rows.size() >= 1);
+    CHECK(c.rows.size() <= 2);  // the interrupted run is not recorded
   }
 
   TEST_CASE("bench: usage errors are status 2") {

@@ -15,9 +15,9 @@ set(_cases
     "plan_fire_detection|0|plan|--env|fire-detection|--iterations|3|-q"
     "plan_bad_dt|2|plan|--env|fork|--dt|-1"
     "bench_grid|0|bench|--envs|fork|--trials|1|--iterations|2|--csv|runs.csv|--trace|trace.csv|-q"
-    "bench_merge|0|bench|merge|out.csv|${_bench_csv}/runs_1.csv|${_bench_csv}/runs_2.csv"
+    "bench_merge|0|bench|merge|-o|out.csv|${_bench_csv}/runs_1.csv|${_bench_csv}/runs_2.csv"
     "bench_plot|0|bench|plot|--csv|${_bench_csv}/runs_1.csv|--trace|${_bench_csv}/trace.csv|--out|fig"
-    "bench_merge_bad_trial|2|bench|merge|out.csv|${_bench_csv}/bad_trial.csv|${_bench_csv}/bad_trial.csv")
+    "bench_merge_bad_trial|2|bench|merge|-o|out.csv|${_bench_csv}/bad_trial.csv|${_bench_csv}/bad_trial.csv")
 foreach(_case IN LISTS _cases)
   string(REPLACE "|" ";" _fields "${_case}")
   list(GET _fields 0 _name)

@@ -32,6 +32,7 @@
 #include <sabpi/random/rng.hpp>
 #include <sabpi/solver/sabpi.hpp>
 
+#include "atomic_file.hpp"
 #include "bench_files.hpp"
 #include "command_registry.hpp"
 #include "environments.hpp"
@@ -61,7 +62,8 @@ struct BenchOptions {
 };
 
 struct MergeOptions {
-  std::vector<std::string> files;  // OUT IN1 IN2 ...
+  std::string out;
+  std::vector<std::string> inputs;
 };
 
 struct PlotOptions {
@@ -261,12 +263,6 @@ double oracle_bound(const std::string& env, std::uint64_t prior_seed) {
       env, {prior_seed, {}}, [](auto problem) { return sabpi::oracle_upper_bound(problem).value; });
 }
 
-std::ofstream open_output(const std::string& path) {
-  std::ofstream out(path, std::ios::out | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  return out;
-}
-
 int run_grid(const BenchOptions& opt) {
   if (opt.csv.empty()) throw UsageError("--csv FILE is required (or: bench merge, bench plot)");
   if (!opt.trials) throw UsageError("--trials N is required");
@@ -286,18 +282,26 @@ int run_grid(const BenchOptions& opt) {
   if (opt.seconds) limits.seconds = *opt.seconds;
   limits.target_value = 1.0;  // nothing beats a sure success
 
-  std::ofstream csv = open_output(opt.csv);
-  csv << runs_header << '\n';
-  std::ofstream trace;
-  if (!opt.trace.empty()) {
-    trace = open_output(opt.trace);
-    trace << trace_header << '\n';
-  }
+  // The CSVs are rewritten in full (atomic_file.hpp) after every run: a kill loses at most the
+  // run under way, and the files on disk are always complete, the old ones until the first
+  // run ends. Creating the temporary files now checks the paths before any solve.
+  sabpi::cli::AtomicFile(opt.csv, "CSV").discard();
+  if (!opt.trace.empty()) sabpi::cli::AtomicFile(opt.trace, "trace CSV").discard();
+  std::string csv = std::string(runs_header) + '\n';
+  std::string trace = std::string(trace_header) + '\n';
+  const std::string settings = ',' + (opt.iterations ? std::to_string(*opt.iterations) : "") + ',' +
+                               std::to_string(opt.base_seed) + ',' + SABPI_VERSION;
+
+  // SIGINT or SIGTERM stops the run under way (not recorded: it did not get its budget) and
+  // ends the grid with the finished runs written, status 130.
+  const sabpi::cli::InterruptWatch watch;
+  limits.stop = watch.token();
 
   std::map<std::pair<std::string, std::uint64_t>, double> bounds;  // (env, prior_seed)
   RunProgress progress(!opt.quiet);
   int failed = 0;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
+  std::size_t recorded = 0;
+  for (std::size_t i = 0; i < runs.size() && !sabpi::cli::interrupted(); ++i) {
     const GridRun& run = runs[i];
     const std::uint64_t prior_seed = prior_seed_of(opt.base_seed, run.trial);
     sabpi::SolverParams params;
@@ -312,19 +316,21 @@ int run_grid(const BenchOptions& opt) {
         bound = exact(it->second);
       }
       const RunResult r = run_one(run, prior_seed, params, limits, progress);
-      csv << run.env << ',' << run.algorithm << ',' << run.trial << ',' << params.seed << ','
-          << prior_seed << ',' << (opt.seconds ? exact(*opt.seconds) : "") << ',' << exact(r.value)
-          << ',' << bound << ',' << r.iterations << ',' << r.nodes << ',' << fixed(r.seconds, 6)
-          << '\n';
-      csv.flush();
-      if (trace.is_open()) {
-        for (const auto& [s, v] : r.trace)
-          trace << run.env << ',' << run.algorithm << ',' << run.trial << ',' << fixed(s, 6) << ','
-                << exact(v) << '\n';
-        trace.flush();
+      if (sabpi::cli::interrupted()) {
+        progress.done("interrupted (not recorded)");
+        break;
       }
-      if (!csv || (trace.is_open() && !trace))
-        throw std::runtime_error("could not write the CSV output");
+      csv += run.env + ',' + run.algorithm + ',' + std::to_string(run.trial) + ',' +
+             std::to_string(params.seed) + ',' + std::to_string(prior_seed) + ',' +
+             (opt.seconds ? exact(*opt.seconds) : "") + ',' + exact(r.value) + ',' + bound + ',' +
+             std::to_string(r.iterations) + ',' + std::to_string(r.nodes) + ',' +
+             fixed(r.seconds, 6) + settings + '\n';
+      for (const auto& [s, v] : r.trace)
+        trace += run.env + ',' + run.algorithm + ',' + std::to_string(run.trial) + ',' +
+                 fixed(s, 6) + ',' + exact(v) + '\n';
+      sabpi::cli::write_file_atomically(opt.csv, csv, "CSV");
+      if (!opt.trace.empty()) sabpi::cli::write_file_atomically(opt.trace, trace, "trace CSV");
+      ++recorded;
       progress.done("value " + fixed(r.value, 6) + "  " + fixed(r.seconds, 1) + "s");
     } catch (const UsageError&) {
       throw;
@@ -333,10 +339,19 @@ int run_grid(const BenchOptions& opt) {
       progress.done("FAILED");
       progress.note("sabpi bench: error: run " + std::to_string(i + 1) + " (" + run.env + " " +
                     run.algorithm + " trial " + std::to_string(run.trial) + "): " + e.what());
-      if (!csv) break;  // the output itself is broken: nothing more can be recorded
     }
   }
   progress.finish();
+  if (recorded == 0 && !sabpi::cli::interrupted()) {
+    // No run finished (none in this shard, or all failed): the header alone, as before.
+    sabpi::cli::write_file_atomically(opt.csv, csv, "CSV");
+    if (!opt.trace.empty()) sabpi::cli::write_file_atomically(opt.trace, trace, "trace CSV");
+  }
+  if (sabpi::cli::interrupted()) {
+    std::cerr << "sabpi bench: interrupted: " << recorded << " of " << runs.size() << " runs in "
+              << (recorded > 0 ? opt.csv : "no file (nothing was replaced)") << '\n';
+    return sabpi::cli::exit_interrupted;
+  }
   if (failed > 0) {
     std::cerr << "sabpi bench: " << failed << " of " << runs.size()
               << " runs failed; their rows are missing from " << opt.csv << '\n';
@@ -345,36 +360,53 @@ int run_grid(const BenchOptions& opt) {
   return sabpi::cli::exit_success;
 }
 
+// Whether `a` and `b` name the same file (or would, once `a` is created).
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
 int run_merge(const MergeOptions& opt) {
-  if (opt.files.size() < 2) throw UsageError("usage: sabpi bench merge OUT.csv IN.csv...");
-  const std::string& out_path = opt.files.front();
+  if (opt.out.empty())
+    throw UsageError(
+        "the output is required: bench merge -o OUT.csv IN.csv... (an input is "
+        "never taken for the output)");
+  if (opt.inputs.empty()) throw UsageError("usage: sabpi bench merge -o OUT.csv IN.csv...");
+  for (const std::string& in : opt.inputs)
+    if (same_file(opt.out, in))
+      throw UsageError("the output '" + opt.out + "' is also an input: it would be overwritten");
+  const sabpi::cli::InterruptScope scope;  // a signal: nothing written, status 130
+  sabpi::cli::AtomicFile out(opt.out, "merged CSV");
   std::vector<CsvFile> inputs;
-  for (std::size_t i = 1; i < opt.files.size(); ++i) inputs.push_back(read_csv(opt.files[i]));
+  for (const std::string& in : opt.inputs) {
+    if (sabpi::cli::interrupted()) break;
+    inputs.push_back(read_csv(in));
+  }
+  if (sabpi::cli::interrupted()) {
+    std::cerr << "sabpi bench merge: interrupted: '" << opt.out << "' not written\n";
+    return sabpi::cli::exit_interrupted;
+  }
   const Merged merged = merge_csv(inputs, known_names());
-  std::ofstream out = open_output(out_path);
-  out << merged.header << '\n';
-  for (const std::string* line : merged.lines) out << *line << '\n';
-  out.close();
-  if (!out) throw std::runtime_error("could not write '" + out_path + "'");
+  std::string text = merged.header + '\n';
+  for (const std::string* line : merged.lines) text += *line + '\n';
+  out.write(text);
+  if (sabpi::cli::interrupted()) {
+    std::cerr << "sabpi bench merge: interrupted: '" << opt.out << "' not written\n";
+    return sabpi::cli::exit_interrupted;
+  }
+  out.commit();
   std::cout << "merged " << merged.lines.size() << (merged.is_trace ? " trace rows" : " runs")
-            << " from " << inputs.size() << " files into " << out_path << '\n';
+            << " from " << inputs.size() << " files into " << opt.out << '\n';
   return sabpi::cli::exit_success;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Plots (the figures themselves: bench_files.hpp)
 
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::out | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("could not write '" + path.string() + "'");
-  std::cout << "wrote " << path.string() << '\n';
-}
-
 int run_plot(const PlotOptions& opt) {
   const CsvFile runs = read_csv(opt.csv);
-  if (runs.header != runs_header) throw UsageError("'" + opt.csv + "' is not a bench CSV");
+  if (!is_runs_header(runs.header)) throw UsageError("'" + opt.csv + "' is not a bench CSV");
   std::optional<CsvFile> trace;
   if (!opt.trace.empty()) {
     trace = read_csv(opt.trace);
@@ -384,8 +416,13 @@ int run_plot(const PlotOptions& opt) {
   std::error_code ec;
   fs::create_directories(opt.out, ec);
   if (ec) throw std::runtime_error("cannot create '" + opt.out + "': " + ec.message());
+  // Each figure is written whole (atomic_file.hpp); a signal stops before the next one.
+  const sabpi::cli::InterruptScope scope;
   const EmitFigure emit = [&](const std::string& name, const std::string& svg) {
-    write_file(fs::path(opt.out) / name, svg);
+    if (sabpi::cli::interrupted()) return;
+    const std::string path = (fs::path(opt.out) / name).string();
+    sabpi::cli::write_file_atomically(path, svg, "figure");
+    std::cout << "wrote " << path << '\n';
   };
   if (!plot_runs(runs, known_names(), emit))
     std::cout << "no ratio.svg: the upper_bound column is empty\n";
@@ -393,6 +430,10 @@ int run_plot(const PlotOptions& opt) {
     plot_trace(*trace, known_names(), emit);
   else
     std::cout << "no anytime.svg: no --trace given\n";
+  if (sabpi::cli::interrupted()) {
+    std::cerr << "sabpi bench plot: interrupted: the figures listed above were written\n";
+    return sabpi::cli::exit_interrupted;
+  }
   return sabpi::cli::exit_success;
 }
 
@@ -448,9 +489,12 @@ SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
   auto merge = std::make_shared<MergeOptions>();
   auto* merge_cmd = cmd->add_subcommand(
       "merge",
-      "Join shard CSVs (runs or traces): OUT.csv IN1.csv IN2.csv ...; one header, rows in grid "
-      "order (trial, env, algorithm), a run found in two inputs is an error");
-  merge_cmd->add_option("files", merge->files, "OUT.csv, then the inputs")->required();
+      "Join shard CSVs (runs or traces): -o OUT.csv IN1.csv IN2.csv ...; one header, rows in "
+      "grid order (trial, env, algorithm); a run found in two inputs, shards run with "
+      "different settings (limits, base seed, version) and an output that is also an input "
+      "are errors");
+  merge_cmd->add_option("-o,--out", merge->out, "the merged CSV (required; never an input)");
+  merge_cmd->add_option("inputs", merge->inputs, "the shard CSVs")->required();
 
   auto plot = std::make_shared<PlotOptions>();
   auto* plot_cmd = cmd->add_subcommand(

@@ -31,8 +31,21 @@
 
 namespace sabpi::cli::bench {
 
+/// The runs CSV: one row per run, its settings (time and iteration limit, base seed, the
+/// tool's version) on every row so that `merge` can refuse shards of different experiments.
 inline constexpr std::string_view runs_header =
+    "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,seconds,"
+    "iteration_limit,base_seed,version";
+/// The runs CSV of sabpi 0.1 and earlier (no settings but time_limit): still read.
+inline constexpr std::string_view runs_header_v1 =
     "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,seconds";
+/// The settings columns that must agree over the shards of one merge (those a header has).
+inline constexpr std::string_view settings_columns[] = {"time_limit", "iteration_limit",
+                                                        "base_seed", "version"};
+
+inline bool is_runs_header(std::string_view header) {
+  return header == runs_header || header == runs_header_v1;
+}
 inline constexpr std::string_view trace_header = "env,algorithm,trial,seconds,value";
 
 inline std::optional<std::uint64_t> parse_uint(std::string_view s) {
@@ -194,7 +207,7 @@ struct Merged {
 inline Merged merge_csv(const std::vector<CsvFile>& inputs, const KnownNames& known) {
   Merged m;
   m.header = inputs.front().header;
-  if (m.header != runs_header && m.header != trace_header)
+  if (!is_runs_header(m.header) && m.header != trace_header)
     throw UsageError("'" + inputs.front().path + "' is neither a bench CSV nor a trace CSV");
   m.is_trace = m.header == trace_header;
 
@@ -204,11 +217,24 @@ inline Merged merge_csv(const std::vector<CsvFile>& inputs, const KnownNames& kn
   };
   std::vector<Row> rows;
   std::map<RowKey, std::size_t> owner;  // key -> input file that has it
+  // Per settings column: the first value seen and the file it came from.
+  std::map<std::string_view, std::pair<std::string, const std::string*>> settings;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const CsvFile& f = inputs[i];
     if (f.header != m.header)
       throw UsageError("'" + f.path + "' has another header than '" + inputs.front().path + "'");
     for (std::size_t r = 0; r < f.rows.size(); ++r) {
+      for (std::string_view name : settings_columns) {
+        const auto c = std::find(f.columns.begin(), f.columns.end(), name);
+        if (c == f.columns.end()) continue;
+        const std::string& v = f.rows[r][static_cast<std::size_t>(c - f.columns.begin())];
+        const auto [it, fresh] = settings.try_emplace(name, v, &f.path);
+        if (!fresh && it->second.first != v)
+          throw UsageError("'" + f.path + "' row " + std::to_string(r + 1) + " has " +
+                           std::string(name) + " '" + v + "', '" + *it->second.second + "' has '" +
+                           it->second.first +
+                           "': shards of different experiments (settings must agree)");
+      }
       RowKey key = key_of(f, f.rows[r], r, known);
       const auto [it, fresh] = owner.try_emplace(key, i);
       if (!fresh && (!m.is_trace || it->second != i))
@@ -234,6 +260,35 @@ inline double number_at(const CsvFile& f, const std::vector<std::string>& row, s
   return *v;
 }
 
+/// The probability in `column` of `row`: a number in [0, 1].
+inline double probability_at(const CsvFile& f, const std::vector<std::string>& row,
+                             std::size_t column, std::size_t line) {
+  const double v = number_at(f, row, column, line);
+  if (v < 0 || v > 1)
+    throw UsageError("'" + f.path + "' row " + std::to_string(line + 1) + ": " + f.columns[column] +
+                     " " + row[column] + " is not a probability in [0, 1]");
+  return v;
+}
+
+/// A figure's input: at least one row, every env and algorithm a known one.
+inline void check_rows(const CsvFile& f, const KnownNames& known) {
+  if (f.rows.empty()) throw UsageError("'" + f.path + "' has no rows (only a header): no figure");
+  const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm");
+  const auto list = [](const std::vector<std::string>& names) {
+    std::string all;
+    for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+    return all;
+  };
+  for (std::size_t r = 0; r < f.rows.size(); ++r) {
+    if (rank_of(known.envs, f.rows[r][env_c]) == known.envs.size())
+      throw UsageError("'" + f.path + "' row " + std::to_string(r + 1) + ": unknown env '" +
+                       f.rows[r][env_c] + "' (known: " + list(known.envs) + ")");
+    if (rank_of(known.algorithms, f.rows[r][alg_c]) == known.algorithms.size())
+      throw UsageError("'" + f.path + "' row " + std::to_string(r + 1) + ": unknown algorithm '" +
+                       f.rows[r][alg_c] + "' (known: " + list(known.algorithms) + ")");
+  }
+}
+
 /// Names in grid order (known first, in canonical order; then the others by name).
 inline std::vector<std::string> ordered(const std::set<std::string>& names,
                                         const std::vector<std::string>& known) {
@@ -252,6 +307,7 @@ using EmitFigure = std::function<void(const std::string& name, const std::string
 inline bool plot_runs(const CsvFile& f, const KnownNames& known, const EmitFigure& emit) {
   const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm"),
                     value_c = f.column("value"), bound_c = f.column("upper_bound");
+  check_rows(f, known);
   std::set<std::string> env_set, alg_set;
   for (const auto& row : f.rows) {
     env_set.insert(row[env_c]);
@@ -264,10 +320,10 @@ inline bool plot_runs(const CsvFile& f, const KnownNames& known, const EmitFigur
   double max_ratio = 1;
   for (std::size_t r = 0; r < f.rows.size(); ++r) {
     const auto& row = f.rows[r];
-    const double v = number_at(f, row, value_c, r);
+    const double v = probability_at(f, row, value_c, r);
     values[{row[env_c], row[alg_c]}].push_back(v);
     if (row[bound_c].empty()) continue;
-    const double b = number_at(f, row, bound_c, r);
+    const double b = probability_at(f, row, bound_c, r);
     any_bound = true;
     if (b > 0) {
       ratios[{row[env_c], row[alg_c]}].push_back(v / b);
@@ -299,6 +355,7 @@ inline void plot_trace(const CsvFile& f, const KnownNames& known, const EmitFigu
   const std::size_t env_c = f.column("env"), alg_c = f.column("algorithm"),
                     trial_c = f.column("trial"), s_c = f.column("seconds"),
                     value_c = f.column("value");
+  check_rows(f, known);
   using Curve = std::vector<std::pair<double, double>>;
   std::map<std::pair<std::string, std::string>, std::map<std::string, Curve>> curves;
   std::set<std::string> env_set, alg_set;
@@ -307,7 +364,7 @@ inline void plot_trace(const CsvFile& f, const KnownNames& known, const EmitFigu
     env_set.insert(row[env_c]);
     alg_set.insert(row[alg_c]);
     curves[{row[env_c], row[alg_c]}][row[trial_c]].emplace_back(number_at(f, row, s_c, r),
-                                                                number_at(f, row, value_c, r));
+                                                                probability_at(f, row, value_c, r));
   }
   const auto envs = ordered(env_set, known.envs);
   const auto algorithms = ordered(alg_set, known.algorithms);
