@@ -1,10 +1,14 @@
 // sabpi-bench: main
-// How far past `Limits::seconds` a time-limited solve returns: many SaBPI solves on each of the
-// four benchmark environments, and the distribution of the overshoot (wall time of `solve`
-// minus the limit) against the 50 ms target of docs/reliability.md.
+// How far past `Limits::seconds` a time-limited solve returns: SaBPI solves on the benchmark
+// environments, and the distribution of the overshoot (wall time of `solve` minus the limit)
+// against the 50 ms target of docs/reliability.md, with the longest single iteration seen
+// (the gap between two progress reports) and the tree size at its end.
 //
-//     bench_time_limit [solves per environment and limit, default 20] [limits in s, default
-//                      0.05 0.2]
+//     bench_time_limit [solves per environment and limit, default 5] [limits in s, default
+//                      0.05 0.5 2 10 60]
+//
+// SABPI_BENCH_ENVS (comma-separated, default rock-sample,fire-detection; "all": the four)
+// chooses the environments. The 60 s limit takes 5 x 2 x 60 s = 10 minutes.
 //
 // The overshoot is measured around the call, so it includes the last iteration's overrun
 // (the solver checks its deadline between Explore steps) and the return. Each solve also
@@ -54,15 +58,20 @@ struct Summary {
   std::size_t other = 0;  // solves that stopped for another reason (target, exhausted)
   std::vector<double> overshoot;
   std::vector<double> wait;
+  double longest_iteration_ms = 0;   // the longest gap between two progress reports
+  std::size_t longest_at_nodes = 0;  // the tree's size after that iteration
+  std::size_t max_nodes = 0;
 };
 
 void print_row(const char* name, double limit, Summary s) {
   std::sort(s.overshoot.begin(), s.overshoot.end());
   std::sort(s.wait.begin(), s.wait.end());
-  std::printf("%-15s %6s %6zu %6zu %10.2f %10.2f %10.2f %10.2f\n", name,
-              limit > 0 ? std::to_string(static_cast<int>(limit * 1e3 + 0.5)).c_str() : "-",
-              s.timed, s.other, quantile(s.overshoot, 0.5), quantile(s.overshoot, 0.99),
-              s.overshoot.empty() ? 0.0 : s.overshoot.back(), quantile(s.wait, 0.5));
+  std::printf("%-15s %7s %6zu %6zu %10.2f %10.2f %10.2f %10.2f %12.2f %10zu %10zu\n", name,
+              limit > 0 ? std::to_string(limit).substr(0, 5).c_str() : "-", s.timed, s.other,
+              quantile(s.overshoot, 0.5), quantile(s.overshoot, 0.99),
+              s.overshoot.empty() ? 0.0 : s.overshoot.back(), quantile(s.wait, 0.5),
+              s.longest_iteration_ms, s.longest_at_nodes, s.max_nodes);
+  std::fflush(stdout);
 }
 
 template <class Problem>
@@ -75,9 +84,20 @@ Summary measure(const Problem& problem, double limit, int solves) {
                                                                                      params);
     const double cpu0 = thread_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
-    const sabpi::SolveResult r = solver.solve(sabpi::Limits{.seconds = limit});
+    auto last = t0;
+    const sabpi::SolveResult r =
+        solver.solve(sabpi::Limits{.seconds = limit}, [&](const sabpi::Progress& p) {
+          const auto now = std::chrono::steady_clock::now();
+          const double gap = std::chrono::duration<double, std::milli>(now - last).count();
+          last = now;
+          if (gap > s.longest_iteration_ms) {
+            s.longest_iteration_ms = gap;
+            s.longest_at_nodes = p.nodes;
+          }
+        });
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.max_nodes = std::max(s.max_nodes, r.statistics.nodes);
     const double cpu = thread_cpu_seconds() - cpu0;
     if (r.reason != sabpi::StopReason::time) {
       ++s.other;
@@ -95,22 +115,35 @@ void append(Summary& all, const Summary& s) {
   all.other += s.other;
   all.overshoot.insert(all.overshoot.end(), s.overshoot.begin(), s.overshoot.end());
   all.wait.insert(all.wait.end(), s.wait.begin(), s.wait.end());
+  if (s.longest_iteration_ms > all.longest_iteration_ms) {
+    all.longest_iteration_ms = s.longest_iteration_ms;
+    all.longest_at_nodes = s.longest_at_nodes;
+  }
+  all.max_nodes = std::max(all.max_nodes, s.max_nodes);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int solves = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  const int solves = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   std::vector<double> limits;
   for (int i = 2; i < argc; ++i) limits.push_back(std::atof(argv[i]));
-  if (limits.empty()) limits = {0.05, 0.2};
+  if (limits.empty()) limits = {0.05, 0.5, 2, 10, 60};
+  const char* envs_given = std::getenv("SABPI_BENCH_ENVS");
+  const std::string envs = envs_given != nullptr && *envs_given != '\0'
+                               ? std::string(envs_given)
+                               : std::string("rock-sample,fire-detection");
+  const auto wanted = [&](const std::string& name) {
+    return envs == "all" || ("," + envs + ",").find("," + name + ",") != std::string::npos;
+  };
 
   std::string load = "?";
   if (std::ifstream in("/proc/loadavg"); in) std::getline(in, load);
   std::printf("SaBPI solves with Limits{.seconds}: %d per environment and limit; load average %s\n",
               solves, load.c_str());
-  std::printf("%-15s %6s %6s %6s %10s %10s %10s %10s\n", "environment", "limit", "timed", "other",
-              "median ms", "p99 ms", "max ms", "wait ms");
+  std::printf("%-15s %7s %6s %6s %10s %10s %10s %10s %12s %10s %10s\n", "environment", "limit s",
+              "timed", "other", "median ms", "p99 ms", "max ms", "wait ms", "longest it ms",
+              "at nodes", "max nodes");
 
   const auto door_key =
       sabpi::door_key(sabpi::ExplicitDfa::from_ltlf(sabpi::door_key_task), sabpi::DoorKeyParams{});
@@ -121,6 +154,7 @@ int main(int argc, char** argv) {
   Summary all;
   for (double limit : limits) {
     const auto row = [&](const char* name, const auto& problem) {
+      if (!wanted(name)) return;
       const Summary s = measure(problem, limit, solves);
       print_row(name, limit, s);
       append(all, s);

@@ -90,3 +90,15 @@ if(SABPI_DOXYFILE)
 else()
   _sabpi_missing_tool_test(quality.doxygen doxygen)
 endif()
+
+# --- fault injection ----------------------------------------------------------------------------
+# The tool killed at random points (tests/quality/fault_injection.cpp): every output file is
+# absent, the old version or complete; a graceful signal leaves no temporary file.
+if(TARGET sabpi)
+  add_executable(sabpi_fault_injection fault_injection.cpp)
+  target_link_libraries(sabpi_fault_injection PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_features(sabpi_fault_injection PRIVATE cxx_std_20)
+  add_test(NAME quality.fault_injection
+           COMMAND sabpi_fault_injection "$<TARGET_FILE:sabpi>" "${CMAKE_CURRENT_BINARY_DIR}" 1)
+  set_tests_properties(quality.fault_injection PROPERTIES LABELS quality TIMEOUT 300)
+endif()
