@@ -2,7 +2,8 @@
 // How far past `Limits::seconds` a time-limited solve returns: SaBPI solves on the benchmark
 // environments, and the distribution of the overshoot (wall time of `solve` minus the limit)
 // against the 50 ms target of docs/reliability.md, with the longest single iteration seen
-// (the gap between two progress reports) and the tree size at its end.
+// (the gap between two progress reports: wall time, and the thread's CPU time, which waiting
+// for a core does not inflate) and the tree size at its end.
 //
 //     bench_time_limit [solves per environment and limit, default 5] [limits in s, default
 //                      0.05 0.5 2 10 60]
@@ -66,11 +67,11 @@ struct Summary {
 void print_row(const char* name, double limit, Summary s) {
   std::sort(s.overshoot.begin(), s.overshoot.end());
   std::sort(s.wait.begin(), s.wait.end());
-  std::printf("%-15s %7s %6zu %6zu %10.2f %10.2f %10.2f %10.2f %12.2f %10zu %10zu\n", name,
+  std::printf("%-15s %7s %6zu %6zu %10.2f %10.2f %10.2f %10.2f %12.2f %10zu %10zu %10.2f\n", name,
               limit > 0 ? std::to_string(limit).substr(0, 5).c_str() : "-", s.timed, s.other,
               quantile(s.overshoot, 0.5), quantile(s.overshoot, 0.99),
               s.overshoot.empty() ? 0.0 : s.overshoot.back(), quantile(s.wait, 0.5),
-              s.longest_iteration_ms, s.longest_at_nodes, s.max_nodes);
+              s.longest_iteration_ms, s.longest_at_nodes, s.max_nodes, s.longest_cpu_ms);
   std::fflush(stdout);
 }
 
@@ -85,11 +86,15 @@ Summary measure(const Problem& problem, double limit, int solves) {
     const double cpu0 = thread_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     auto last = t0;
+    double last_cpu = cpu0;
     const sabpi::SolveResult r =
         solver.solve(sabpi::Limits{.seconds = limit}, [&](const sabpi::Progress& p) {
           const auto now = std::chrono::steady_clock::now();
           const double gap = std::chrono::duration<double, std::milli>(now - last).count();
           last = now;
+          const double cpu_now = thread_cpu_seconds();
+          s.longest_cpu_ms = std::max(s.longest_cpu_ms, (cpu_now - last_cpu) * 1e3);
+          last_cpu = cpu_now;
           if (gap > s.longest_iteration_ms) {
             s.longest_iteration_ms = gap;
             s.longest_at_nodes = p.nodes;
@@ -115,6 +120,7 @@ void append(Summary& all, const Summary& s) {
   all.other += s.other;
   all.overshoot.insert(all.overshoot.end(), s.overshoot.begin(), s.overshoot.end());
   all.wait.insert(all.wait.end(), s.wait.begin(), s.wait.end());
+  all.longest_cpu_ms = std::max(all.longest_cpu_ms, s.longest_cpu_ms);
   if (s.longest_iteration_ms > all.longest_iteration_ms) {
     all.longest_iteration_ms = s.longest_iteration_ms;
     all.longest_at_nodes = s.longest_at_nodes;
@@ -141,9 +147,9 @@ int main(int argc, char** argv) {
   if (std::ifstream in("/proc/loadavg"); in) std::getline(in, load);
   std::printf("SaBPI solves with Limits{.seconds}: %d per environment and limit; load average %s\n",
               solves, load.c_str());
-  std::printf("%-15s %7s %6s %6s %10s %10s %10s %10s %12s %10s %10s\n", "environment", "limit s",
-              "timed", "other", "median ms", "p99 ms", "max ms", "wait ms", "longest it ms",
-              "at nodes", "max nodes");
+  std::printf("%-15s %7s %6s %6s %10s %10s %10s %10s %12s %10s %10s %10s\n", "environment",
+              "limit s", "timed", "other", "median ms", "p99 ms", "max ms", "wait ms",
+              "longest it ms", "at nodes", "max nodes", "it cpu ms");
 
   const auto door_key =
       sabpi::door_key(sabpi::ExplicitDfa::from_ltlf(sabpi::door_key_task), sabpi::DoorKeyParams{});

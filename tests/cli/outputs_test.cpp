@@ -126,13 +126,15 @@ TEST_SUITE("cli") {
     CHECK(j["stop_reason"] == "stop_request");
     CHECK(j["seconds"].get<double>() < 30);
     CHECK(nlohmann::json::parse(slurp(policy))["value"].get<double>() == j["value"].get<double>());
-    // A second signal ends it at once: no policy file, no temporary file.
+    // A second signal ends it at once, or finds it done: either way no partial policy file
+    // and no temporary file. (Which one happens is a race: writing the policy takes
+    // milliseconds.)
     fs::remove(policy);
     const int twice = run_and_signal(
         "plan --env rock-sample --time 60 -q --policy-json " + q(policy) + " > /dev/null",
         "-INT -INT", 1.5);
     CHECK(twice == 130);
-    CHECK(!fs::exists(policy));
+    if (fs::exists(policy)) CHECK(nlohmann::json::parse(slurp(policy)).contains("value"));
     CHECK(temporaries_in(dir) == 0);
   }
 }

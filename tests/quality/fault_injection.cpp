@@ -2,7 +2,8 @@
 // evaluation, between bench rows, while a merge or a plot writes) with SIGKILL, SIGINT, SIGTERM
 // or two SIGINTs, and checks that every output file on disk is then absent, the old version,
 // or complete and valid; that a graceful signal leaves no temporary file behind and ends with
-// status 130 (or 0, when the tool finished first).
+// status 130 (or 0, when the tool finished first; or death by the signal when it came before
+// main() installed the handlers, when nothing is written yet).
 //
 //     fault_injection <sabpi executable> <scratch directory> [seed]
 //
@@ -110,6 +111,7 @@ constexpr Signal signals[] = {
 };
 
 int failures = 0;
+int graceful = 0;  // runs that a SIGINT or SIGTERM ended with status 130
 
 // Runs argv in `dir`, sends `sig` after `delay_ms`, waits, and checks the outputs.
 void inject(const fs::path& dir, const std::vector<std::string>& argv, std::vector<Output> outputs,
@@ -144,9 +146,12 @@ void inject(const fs::path& dir, const std::vector<std::string>& argv, std::vect
     std::cout << "FAIL " << what << ": " << message << '\n';
   };
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (sig.number != SIGKILL && !(code == 130 || code == 0))
-    fail("exit status " + std::to_string(code) + (WIFSIGNALED(status) ? " (killed)" : "") +
-         ", not 130 or 0");
+  // Killed by the signal itself: it came before main() installed the handlers, when nothing
+  // is written yet (the file checks below still apply).
+  const bool before_main = WIFSIGNALED(status) && WTERMSIG(status) == sig.number;
+  if (sig.number != SIGKILL && !before_main && !(code == 130 || code == 0))
+    fail("exit status " + std::to_string(code) + ", not 130 or 0");
+  if (sig.number != SIGKILL && code == 130) ++graceful;
   for (const Output& o : outputs) {
     if (!fs::exists(o.path)) {
       if (o.had_old) fail(o.path.filename().string() + ": the old version is gone");
@@ -228,9 +233,14 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 6; ++i) {
     inject(dir, {sabpi, "bench", "plot", "--csv", "runs.csv", "--out", "fig"},
            {{dir / "fig" / "values.svg", valid_svg}, {dir / "fig" / "ratio.svg", valid_svg}},
-           signals[i % 4], pick(0, 150), "bench plot (while writing figures)");
+           signals[i % 4], pick(0, 60), "bench plot (while writing figures)");
+  }
+  // The handlers must have done their work in some runs, not only the start-up window.
+  if (graceful < 10) {
+    ++failures;
+    std::cout << "FAIL only " << graceful << " runs ended gracefully with status 130\n";
   }
   std::cout << (failures == 0 ? "all outputs absent, old or complete" : "FAILED") << " (seed "
-            << seed << ", " << failures << " failures)\n";
+            << seed << ", " << failures << " failures, " << graceful << " graceful stops)\n";
   return failures == 0 ? 0 : 1;
 }
