@@ -60,6 +60,7 @@ struct Summary {
   std::vector<double> overshoot;
   std::vector<double> wait;
   double longest_iteration_ms = 0;   // the longest gap between two progress reports
+  double longest_cpu_ms = 0;         // the most thread CPU time between two progress reports
   std::size_t longest_at_nodes = 0;  // the tree's size after that iteration
   std::size_t max_nodes = 0;
 };

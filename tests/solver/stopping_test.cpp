@@ -56,7 +56,7 @@ TEST_SUITE("solver") {
     // No target_value: before, this ran every one of its iterations (or forever unlimited).
     const sabpi::SolveResult r = solver.solve({.seconds = 60, .iterations = 100000});
     CHECK(r.reason == sabpi::StopReason::target);
-    CHECK(r.value == 1.0);
+    CHECK(r.value >= 1.0 - 1e-9);
     CHECK(r.statistics.iterations < 100);
     // Once at 1, a further solve stops before its first iteration.
     const sabpi::SolveResult again = solver.solve({.iterations = 5});

@@ -285,8 +285,9 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       "plan",
       "Solve a benchmark (with SaBPI unless --algorithm says otherwise) and report the exact "
       "success probability of the policy. "
-      "Progress goes to stderr, the report alone to stdout. Ctrl-C stops the solve after the "
-      "current iteration and reports the policy so far.");
+      "Progress goes to stderr, the report alone to stdout. Ctrl-C (or SIGTERM) stops the "
+      "solve after the current iteration, or the evaluation before its next run, and writes "
+      "and reports the policy so far, with status 130.");
   auto opt = std::make_shared<PlanOptions>();
   const sabpi::SolverParams defaults;
   const CLI::Validator finite_non_negative(
