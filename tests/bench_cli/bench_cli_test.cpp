@@ -30,15 +30,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace sabpi::test;  // NOLINT: a test file
 
-std::string q(const fs::path& p) {
-  return shell_quote(p.string());
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> fields;
   std::stringstream s(line);
@@ -150,8 +141,8 @@ TEST_SUITE("bench_cli") {
     if (!have_cli()) return;
     const fs::path csv = scratch("tiny.csv"), err = scratch("tiny_progress.txt");
     fs::remove(csv);
-    const Run r =
-        run(tiny_grid.substr(0, tiny_grid.size() - 3) + " --csv " + q(csv) + " 2>" + q(err));
+    const Run r = run(tiny_grid.substr(0, tiny_grid.size() - 3) + " --csv " + shell_path(csv) +
+                      " 2>" + shell_path(err));
     REQUIRE(r.status == 0);
     const Csv c = read_csv(csv);
     CHECK(c.header == columns);
@@ -190,7 +181,7 @@ TEST_SUITE("bench_cli") {
     CHECK(c.rows[2].at("upper_bound") == c.rows[3].at("upper_bound"));
 
     // Progress: plain lines (stderr is a file), one per run.
-    const std::string progress = slurp(err);
+    const std::string progress = file_text(err);
     INFO("stderr: ", progress);
     CHECK(progress.find('\r') == std::string::npos);
     CHECK(progress.find("run 1/8 door-key sabpi trial 0  value ") != std::string::npos);
@@ -198,43 +189,46 @@ TEST_SUITE("bench_cli") {
 
     // The same command gives the same rows (but for the seconds).
     const fs::path again = scratch("tiny_again.csv");
-    REQUIRE(run(tiny_grid + " --csv " + q(again) + " 2>/dev/null").status == 0);
+    REQUIRE(run(tiny_grid + " --csv " + shell_path(again) + " 2>/dev/null").status == 0);
     CHECK(without_column(csv, "seconds") == without_column(again, "seconds"));
   }
 
   TEST_CASE("bench: shards 1/2 and 2/2 merged are the unsharded grid") {
     if (!have_cli()) return;
     const fs::path all = scratch("all.csv"), all_trace = scratch("all_trace.csv");
-    REQUIRE(run(tiny_grid + " --csv " + q(all) + " --trace " + q(all_trace)).status == 0);
+    REQUIRE(
+        run(tiny_grid + " --csv " + shell_path(all) + " --trace " + shell_path(all_trace)).status ==
+        0);
     std::vector<fs::path> shards, traces;
     for (int i = 1; i <= 2; ++i) {
       shards.push_back(scratch("shard" + std::to_string(i) + ".csv"));
       traces.push_back(scratch("shard" + std::to_string(i) + "_trace.csv"));
-      REQUIRE(run(tiny_grid + " --shard " + std::to_string(i) + "/2 --csv " + q(shards.back()) +
-                  " --trace " + q(traces.back()))
+      REQUIRE(run(tiny_grid + " --shard " + std::to_string(i) + "/2 --csv " +
+                  shell_path(shards.back()) + " --trace " + shell_path(traces.back()))
                   .status == 0);
       CHECK(read_csv(shards.back()).rows.size() == 4);
     }
     const fs::path merged = scratch("merged.csv"), merged_trace = scratch("merged_trace.csv");
     // Inputs in any order.
-    const Run m = run("bench merge -o " + q(merged) + " " + q(shards[1]) + " " + q(shards[0]));
+    const Run m = run("bench merge -o " + shell_path(merged) + " " + shell_path(shards[1]) + " " +
+                      shell_path(shards[0]));
     INFO("merge: ", m.out);
     REQUIRE(m.status == 0);
     CHECK(read_csv(merged).header == columns);
     CHECK(without_column(merged, "seconds") == without_column(all, "seconds"));
-    REQUIRE(
-        run("bench merge -o " + q(merged_trace) + " " + q(traces[0]) + " " + q(traces[1])).status ==
-        0);
+    REQUIRE(run("bench merge -o " + shell_path(merged_trace) + " " + shell_path(traces[0]) + " " +
+                shell_path(traces[1]))
+                .status == 0);
     CHECK(without_column(merged_trace, "seconds") == without_column(all_trace, "seconds"));
 
     // A run in two inputs is rejected.
-    const Run dup = run("bench merge -o " + q(scratch("dup.csv")) + " " + q(shards[0]) + " " +
-                        q(shards[0]) + " 2>&1");
+    const Run dup = run("bench merge -o " + shell_path(scratch("dup.csv")) + " " +
+                        shell_path(shards[0]) + " " + shell_path(shards[0]) + " 2>&1");
     CHECK(dup.status == 2);
     CHECK(dup.out.find("duplicate") != std::string::npos);
     // So is a mix of a runs CSV and a trace.
-    CHECK(run("bench merge -o " + q(scratch("mix.csv")) + " " + q(shards[0]) + " " + q(traces[1]) +
-              " 2>/dev/null")
+    CHECK(run("bench merge -o " + shell_path(scratch("mix.csv")) + " " + shell_path(shards[0]) +
+              " " + shell_path(traces[1]) + " 2>/dev/null")
               .status == 2);
   }
 
@@ -243,42 +237,45 @@ TEST_SUITE("bench_cli") {
     std::vector<fs::path> shards;
     for (int i = 1; i <= 2; ++i) {
       shards.push_back(scratch("guard" + std::to_string(i) + ".csv"));
-      REQUIRE(run(tiny_grid + " --shard " + std::to_string(i) + "/2 --csv " + q(shards.back()))
-                  .status == 0);
+      REQUIRE(
+          run(tiny_grid + " --shard " + std::to_string(i) + "/2 --csv " + shell_path(shards.back()))
+              .status == 0);
     }
-    const std::string first = slurp(shards[0]);
+    const std::string first = file_text(shards[0]);
     // The old mistake: the output name forgotten, the first shard taken for it.
-    const Run forgot = run("bench merge " + q(shards[0]) + " " + q(shards[1]) + " 2>&1");
+    const Run forgot =
+        run("bench merge " + shell_path(shards[0]) + " " + shell_path(shards[1]) + " 2>&1");
     CHECK(forgot.status == 2);
     CHECK(forgot.out.find("the output is required") != std::string::npos);
-    CHECK(slurp(shards[0]) == first);
-    const Run self =
-        run("bench merge -o " + q(shards[0]) + " " + q(shards[0]) + " " + q(shards[1]) + " 2>&1");
+    CHECK(file_text(shards[0]) == first);
+    const Run self = run("bench merge -o " + shell_path(shards[0]) + " " + shell_path(shards[0]) +
+                         " " + shell_path(shards[1]) + " 2>&1");
     CHECK(self.status == 2);
     CHECK(self.out.find("is also an input") != std::string::npos);
-    CHECK(slurp(shards[0]) == first);
+    CHECK(file_text(shards[0]) == first);
     // A shard run with another iteration limit, or another base seed: refused.
     const fs::path other = scratch("guard_other.csv");
     REQUIRE(run("bench --envs door-key,fork --algorithms sabpi,rrt --trials 2 --iterations 4 -q "
                 "--shard 2/2 --csv " +
-                q(other))
+                shell_path(other))
                 .status == 0);
-    const Run mixed = run("bench merge -o " + q(scratch("guard_out.csv")) + " " + q(shards[0]) +
-                          " " + q(other) + " 2>&1");
+    const Run mixed = run("bench merge -o " + shell_path(scratch("guard_out.csv")) + " " +
+                          shell_path(shards[0]) + " " + shell_path(other) + " 2>&1");
     CHECK(mixed.status == 2);
     CHECK(mixed.out.find("iteration_limit '4'") != std::string::npos);
     CHECK(!fs::exists(scratch("guard_out.csv")));
-    REQUIRE(run(tiny_grid + " --base-seed 9 --shard 2/2 --csv " + q(other)).status == 0);
-    CHECK(run("bench merge -o " + q(scratch("guard_out.csv")) + " " + q(shards[0]) + " " +
-              q(other) + " 2>&1")
+    REQUIRE(run(tiny_grid + " --base-seed 9 --shard 2/2 --csv " + shell_path(other)).status == 0);
+    CHECK(run("bench merge -o " + shell_path(scratch("guard_out.csv")) + " " +
+              shell_path(shards[0]) + " " + shell_path(other) + " 2>&1")
               .out.find("base_seed") != std::string::npos);
     // Files of sabpi 0.1 (no settings columns) still merge and plot.
     const fs::path v1 = scratch("guard_v1.csv");
     std::ofstream(v1) << "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,"
                          "iterations,nodes,seconds\nfork,sabpi,0,1,2,1,0.5,0.9,10,100,1.0\n";
-    CHECK(run("bench merge -o " + q(scratch("guard_v1_out.csv")) + " " + q(v1) + " >/dev/null")
+    CHECK(run("bench merge -o " + shell_path(scratch("guard_v1_out.csv")) + " " + shell_path(v1) +
+              " >/dev/null")
               .status == 0);
-    CHECK(slurp(scratch("guard_v1_out.csv")) == slurp(v1));
+    CHECK(file_text(scratch("guard_v1_out.csv")) == file_text(v1));
   }
 
   TEST_CASE("bench plot: values outside [0, 1], unknown envs and empty CSVs are errors") {
@@ -301,7 +298,8 @@ TEST_SUITE("bench_cli") {
                      out = scratch(std::string("plot_bad_") + c.name);
       fs::remove_all(out);
       std::ofstream(csv) << head << c.rows;
-      const Run r = run("bench plot --csv " + q(csv) + " --out " + q(out) + " 2>&1");
+      const Run r =
+          run("bench plot --csv " + shell_path(csv) + " --out " + shell_path(out) + " 2>&1");
       INFO("output: ", r.out);
       CHECK(r.status == 2);
       CHECK(r.out.find(c.message) != std::string::npos);
@@ -317,7 +315,7 @@ TEST_SUITE("bench_cli") {
     const Run r =
         run("bench --envs fork --algorithms sabpi --trials 5 --time 1 --no-bound -q "
             "--csv " +
-            q(csv) + " & pid=$!; sleep 2.5; kill -INT $pid; wait $pid; echo $?");
+            shell_path(csv) + " & pid=$!; sleep 2.5; kill -INT $pid; wait $pid; echo $?");
     CHECK(r.out == "130\n");
     const Csv c = read_csv(csv);
     CHECK(c.header == columns);
@@ -327,7 +325,7 @@ TEST_SUITE("bench_cli") {
 
   TEST_CASE("bench: usage errors are status 2") {
     if (!have_cli()) return;
-    const std::string csv = " --csv " + q(scratch("bad.csv"));
+    const std::string csv = " --csv " + shell_path(scratch("bad.csv"));
     for (const char* args :
          {"--shard 3/2", "--shard 0/2", "--shard 1/0", "--shard x", "--envs nope",
           "--algorithms sabpi,nope", "--trials 0", "--iterations 0", "--time -1"}) {
@@ -357,7 +355,7 @@ TEST_SUITE("bench_cli") {
     const fs::path all = scratch("algorithms_all.csv"), listed = scratch("algorithms_listed.csv");
     REQUIRE(run("bench --envs fork --algorithms all --trials 1 --iterations 1 -q --no-bound "
                 "--csv " +
-                q(all))
+                shell_path(all))
                 .status == 0);
     const Csv c = read_csv(all);
     std::vector<std::string> names;
@@ -365,7 +363,7 @@ TEST_SUITE("bench_cli") {
     CHECK(names == std::vector<std::string>{"sabpi", "rrt", "sabrs", "mcts"});
     REQUIRE(run("bench --envs fork --algorithms mcts,sabrs,rrt,sabpi,rrt --trials 1 "
                 "--iterations 1 -q --no-bound --csv " +
-                q(listed))
+                shell_path(listed))
                 .status == 0);
     CHECK(without_column(all, "seconds") == without_column(listed, "seconds"));
   }
@@ -375,7 +373,7 @@ TEST_SUITE("bench_cli") {
     const fs::path csv = scratch("reproduce.csv");
     REQUIRE(run("bench --envs fork --algorithms rrt --trials 1 --iterations 4 --base-seed 5 -q "
                 "--no-bound --csv " +
-                q(csv))
+                shell_path(csv))
                 .status == 0);
     const Csv c = read_csv(csv);
     REQUIRE(c.rows.size() == 1);
@@ -394,15 +392,17 @@ TEST_SUITE("bench_cli") {
     const fs::path csv = scratch("plot.csv"), trace = scratch("plot_trace.csv"),
                    out = scratch("plots");
     fs::remove_all(out);
-    REQUIRE(run(tiny_grid + " --csv " + q(csv) + " --trace " + q(trace)).status == 0);
-    const Run r = run("bench plot --csv " + q(csv) + " --trace " + q(trace) + " --out " + q(out));
+    REQUIRE(run(tiny_grid + " --csv " + shell_path(csv) + " --trace " + shell_path(trace)).status ==
+            0);
+    const Run r = run("bench plot --csv " + shell_path(csv) + " --trace " + shell_path(trace) +
+                      " --out " + shell_path(out));
     INFO("stdout: ", r.out);
     REQUIRE(r.status == 0);
     for (const char* name : {"values.svg", "ratio.svg", "anytime.svg"}) {
       CAPTURE(name);
       const fs::path file = out / name;
       REQUIRE(fs::exists(file));
-      const std::string svg = slurp(file);
+      const std::string svg = file_text(file);
       CHECK(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
       CHECK(xml_error(svg).empty());
       CHECK(svg.find("door-key") != std::string::npos);  // a panel per environment
@@ -415,7 +415,7 @@ TEST_SUITE("bench_cli") {
         CAPTURE(name);
         CHECK(std::system(("python3 -c 'import sys, xml.dom.minidom; "
                            "xml.dom.minidom.parse(sys.argv[1])' " +
-                           q(out / name))
+                           shell_path(out / name))
                               .c_str()) == 0);
       }
     }
@@ -424,16 +424,19 @@ TEST_SUITE("bench_cli") {
     fs::remove_all(bare);
     REQUIRE(run("bench --envs fork --algorithms rrt --trials 1 --iterations 1 -q --no-bound "
                 "--csv " +
-                q(bare_csv))
+                shell_path(bare_csv))
                 .status == 0);
-    REQUIRE(run("bench plot --csv " + q(bare_csv) + " --out " + q(bare)).status == 0);
+    REQUIRE(run("bench plot --csv " + shell_path(bare_csv) + " --out " + shell_path(bare)).status ==
+            0);
     CHECK(fs::exists(bare / "values.svg"));
     CHECK(!fs::exists(bare / "ratio.svg"));
     CHECK(!fs::exists(bare / "anytime.svg"));
-    CHECK(run("bench plot --csv " + q(trace) + " --out " + q(bare) + " 2>/dev/null").status == 2);
+    CHECK(
+        run("bench plot --csv " + shell_path(trace) + " --out " + shell_path(bare) + " 2>/dev/null")
+            .status == 2);
 
     // A value that parses but cannot be placed (nan, inf) is refused with its row.
-    std::string rows = slurp(bare_csv);
+    std::string rows = file_text(bare_csv);
     const auto header_end = rows.find('\n') + 1;
     std::string header = rows.substr(0, header_end), row = rows.substr(header_end);
     const auto columns = [](const std::string& line) {
@@ -454,7 +457,8 @@ TEST_SUITE("bench_cli") {
         line += (i ? "," : "") + (static_cast<std::ptrdiff_t>(i) == value_at ? bad : values[i]);
       const fs::path bad_csv = scratch(std::string("plot_") + bad + ".csv");
       std::ofstream(bad_csv) << header << line << '\n';
-      const Run r = run("bench plot --csv " + q(bad_csv) + " --out " + q(bare) + " 2>&1");
+      const Run r =
+          run("bench plot --csv " + shell_path(bad_csv) + " --out " + shell_path(bare) + " 2>&1");
       CHECK(r.status == 2);
       CHECK(r.out.find("bad number '" + std::string(bad) + "' in column value") !=
             std::string::npos);

@@ -15,13 +15,12 @@ namespace {
 namespace fs = std::filesystem;
 using namespace sabpi::test;  // NOLINT: a test file
 
-std::string q(const fs::path& p) {
-  return shell_quote(p.string());
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
+// An empty scratch directory of its own.
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = scratch(name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
 }
 
 // Temporary files (".<name>.tmp-<pid>-<n>") left in `dir`.
@@ -71,70 +70,65 @@ TEST_SUITE("cli") {
 
   TEST_CASE("plan: a bad output path fails before anything is replaced") {
     if (!have_cli()) return;
-    const fs::path dir = scratch("outputs_bad_path");
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("outputs_bad_path");
     const fs::path old = dir / "old.json";
     std::ofstream(old) << "{\"old\": 1}\n";
-    const Run r = run("plan --env fork --iterations 3 -q --policy-json " + q(old) +
+    const Run r = run("plan --env fork --iterations 3 -q --policy-json " + shell_path(old) +
                       " --svg /nonexistent-dir/x.svg 2>&1");
     CHECK(r.status == 1);
     CHECK(r.out.find("/nonexistent-dir/x.svg") != std::string::npos);
-    CHECK(slurp(old) == "{\"old\": 1}\n");
+    CHECK(file_text(old) == "{\"old\": 1}\n");
     CHECK(temporaries_in(dir) == 0);
     // A successful run replaces it whole.
     REQUIRE(
-        run("plan --env fork --iterations 3 -q --policy-json " + q(old) + " >/dev/null").status ==
-        0);
-    CHECK(nlohmann::json::parse(slurp(old)).contains("nodes"));
+        run("plan --env fork --iterations 3 -q --policy-json " + shell_path(old) + " >/dev/null")
+            .status == 0);
+    CHECK(nlohmann::json::parse(file_text(old)).contains("nodes"));
     CHECK(temporaries_in(dir) == 0);
   }
 
   TEST_CASE("plan: SIGINT during --evaluate reports and writes the policy, status 130") {
     if (!have_cli()) return;
-    const fs::path dir = scratch("outputs_sigint");
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("outputs_sigint");
     const fs::path policy = dir / "p.json", report = dir / "report.json";
     // 10^8 Monte-Carlo runs take minutes: the signal arrives during the evaluation.
     const int status = run_and_signal(
         "plan --env door-key --iterations 3 -q --evaluate 100000000 "
         "--report json --policy-json " +
-            q(policy) + " > " + q(report),
+            shell_path(policy) + " > " + shell_path(report),
         "-INT", 1.5);
     CHECK(status == 130);
-    const auto j = nlohmann::json::parse(slurp(report));
+    const auto j = nlohmann::json::parse(file_text(report));
     CHECK(j["interrupted"] == true);
     CHECK(j["mc_runs"].get<std::size_t>() < 100000000);
-    const auto p = nlohmann::json::parse(slurp(policy));
+    const auto p = nlohmann::json::parse(file_text(policy));
     CHECK(p["value"].get<double>() == j["value"].get<double>());
     CHECK(temporaries_in(dir) == 0);
   }
 
   TEST_CASE("plan: SIGTERM during a solve stops it with the policy so far") {
     if (!have_cli()) return;
-    const fs::path dir = scratch("outputs_sigterm");
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("outputs_sigterm");
     const fs::path policy = dir / "p.json", report = dir / "report.json";
     const int status =
         run_and_signal("plan --env rock-sample --time 60 -q --report json --policy-json " +
-                           q(policy) + " > " + q(report),
+                           shell_path(policy) + " > " + shell_path(report),
                        "-TERM", 1.5);
     CHECK(status == 130);
-    const auto j = nlohmann::json::parse(slurp(report));
+    const auto j = nlohmann::json::parse(file_text(report));
     CHECK(j["stop_reason"] == "stop_request");
     CHECK(j["seconds"].get<double>() < 30);
-    CHECK(nlohmann::json::parse(slurp(policy))["value"].get<double>() == j["value"].get<double>());
+    CHECK(nlohmann::json::parse(file_text(policy))["value"].get<double>() ==
+          j["value"].get<double>());
     // A second signal ends it at once, or finds it done: either way no partial policy file
     // and no temporary file. (Which one happens is a race: writing the policy takes
     // milliseconds.)
     fs::remove(policy);
     const int twice = run_and_signal(
-        "plan --env rock-sample --time 60 -q --policy-json " + q(policy) + " > /dev/null",
+        "plan --env rock-sample --time 60 -q --policy-json " + shell_path(policy) + " > /dev/null",
         "-INT -INT", 1.5);
     CHECK(twice == 130);
-    if (fs::exists(policy)) CHECK(nlohmann::json::parse(slurp(policy)).contains("value"));
+    if (fs::exists(policy)) CHECK(nlohmann::json::parse(file_text(policy)).contains("value"));
     CHECK(temporaries_in(dir) == 0);
   }
 }

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace sabpi::test {
@@ -90,6 +91,17 @@ inline Run run(const std::string& args) {
 // A scratch file in this test's build directory.
 inline fs::path scratch(const std::string& name) {
   return fs::path(SABPI_TEST_BINARY_DIR) / name;
+}
+
+// A path quoted for the shell.
+inline std::string shell_path(const fs::path& p) {
+  return shell_quote(p.string());
+}
+
+// The whole content of a file ("" if it cannot be read).
+inline std::string file_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 }  // namespace sabpi::test
