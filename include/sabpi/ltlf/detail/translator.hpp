@@ -34,16 +34,42 @@
 
 namespace sabpi::ltlf {
 
-/// Limits of `to_dfa`.
+/// How `to_dfa` translates (docs/ltlf.md, "Translation").
+enum class TranslationMethod {
+  /// Progression within `progression_budget` steps; beyond that the compositional translation
+  /// within `compositional_budget` steps; beyond that progression again, bounded by
+  /// `max_states` only.
+  automatic,
+  /// Formula progression (<sabpi/ltlf/detail/translator.hpp>) only.
+  progression,
+  /// Bottom-up backward automata (<sabpi/ltlf/detail/compositional.hpp>) only.
+  compositional,
+};
+
+/// Limits and method of `to_dfa`.
 struct TranslationParams {
-  /// The most (unminimised) states the progression may explore before `to_dfa` throws
-  /// std::length_error.
+  /// The most states `to_dfa` may build: states explored by the progression, or states of one
+  /// subformula's automaton or of the result in the compositional translation; beyond it
+  /// `to_dfa` throws std::length_error.
   std::size_t max_states = 2'000'000;
+  TranslationMethod method = TranslationMethod::automatic;
+  /// In `automatic`, the elementary steps (diagram nodes built, implication tests) after which
+  /// the first progression gives way (about 10 ms).
+  std::size_t progression_budget = 200'000;
+  /// In `automatic`, the elementary steps (diagram nodes built or visited) after which the
+  /// compositional translation gives way (about a quarter of a second).
+  std::size_t compositional_budget = 5'000'000;
 };
 
 }  // namespace sabpi::ltlf
 
 namespace sabpi::ltlf::detail {
+
+/// Thrown by a translator past its work budget (the automatic method then tries the next
+/// leg of its race).
+struct WorkBudgetExceeded : std::runtime_error {
+  WorkBudgetExceeded() : std::runtime_error("sabpi::ltlf::to_dfa: work budget exceeded") {}
+};
 
 using Id = std::uint32_t;
 inline constexpr Id no_atom = std::numeric_limits<Id>::max();
@@ -152,13 +178,12 @@ class FormulaStore {
 /// One translation: the store, the memo tables and the explored state space.
 class Translator {
  public:
-  Translator(const Formula& formula, TranslationParams params) : params_(params) {
+  /// `max_work` bounds the elementary steps (diagram nodes built, implication tests, states);
+  /// beyond it `run` throws `WorkBudgetExceeded`.
+  Translator(const Formula& formula, TranslationParams params,
+             std::size_t max_work = std::numeric_limits<std::size_t>::max())
+      : params_(params), max_work_(max_work) {
     atoms_ = ltlf::atoms(formula);
-    if (atoms_.size() > max_atoms) {
-      throw std::invalid_argument("sabpi::ltlf::to_dfa: the formula has " +
-                                  std::to_string(atoms_.size()) +
-                                  " atoms, but a letter (sabpi::Letter, 32 bits) holds at most 32");
-    }
     for (std::size_t i = 0; i < atoms_.size(); ++i) atom_index_.emplace(atoms_[i], Id(i));
     root_ = nnf(formula, true);
     false_leaf_ = sabpi::detail::dd_leaf(residue(FormulaStore::ff, false));
@@ -268,6 +293,7 @@ class Translator {
     const std::uint64_t key = (std::uint64_t{u} << 32) | v;
     auto& memo = conj ? and_memo_ : or_memo_;
     if (auto it = memo.find(key); it != memo.end()) return it->second;
+    spend(1);
     sabpi::detail::DdRef out;
     if (dd_is_leaf(u) && dd_is_leaf(v)) {
       const auto [pu, lu] = residues_[dd_value(u)];
@@ -353,6 +379,7 @@ class Translator {
   bool implies(Id x, Id y) {
     if (x == y || y == FormulaStore::tt || x == FormulaStore::ff) return true;
     const std::uint64_t key = (std::uint64_t{x} << 32) | y;
+    spend(1);  // memo hits too: they are most of the calls
     if (auto it = implies_memo_.find(key); it != implies_memo_.end()) return it->second;
     implies_memo_.emplace(key, false);  // guards against cycles; overwritten below
     const NNode a = store_.node(x);
@@ -418,6 +445,7 @@ class Translator {
       return a.size() != b.size() ? a.size() < b.size() : a < b;
     });
     d.erase(std::unique(d.begin(), d.end()), d.end());
+    spend(d.size() * d.size());
     std::vector<char> gone(d.size(), 0);
     for (std::size_t i = d.size(); i-- > 0;) {
       for (std::size_t j = 0; j < d.size(); ++j) {
@@ -470,6 +498,7 @@ class Translator {
             break;
           }
           Dnf product;
+          spend(out->size() * d->size());
           for (const Term& x : *out) {
             for (const Term& y : *d) {
               Term t;
@@ -643,7 +672,14 @@ class Translator {
     return out;
   }
 
+  void spend(std::size_t steps) {
+    work_ += steps;
+    if (work_ > max_work_) throw WorkBudgetExceeded();
+  }
+
   TranslationParams params_;
+  std::size_t max_work_;
+  std::size_t work_ = 0;
   std::vector<std::string> atoms_;
   std::unordered_map<std::string, Id> atom_index_;
   FormulaStore store_;
