@@ -1,7 +1,9 @@
 // `sabpi ltlf`: an LTLf formula's minimal DFA, as a transition table or a Graphviz drawing.
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -13,19 +15,6 @@
 #include "command_registry.hpp"
 
 namespace {
-
-// The atoms of a cube as a conjunction ("true" if it fixes none).
-std::string cube_label(const sabpi::LetterCube& cube, const std::vector<std::string>& atoms) {
-  std::string s;
-  for (std::size_t k = 0; k < atoms.size(); ++k) {
-    const sabpi::Letter bit = sabpi::Letter{1} << k;
-    if ((cube.care & bit) == 0) continue;
-    if (!s.empty()) s += " & ";
-    if ((cube.value & bit) == 0) s += '!';
-    s += atoms[k];
-  }
-  return s.empty() ? "true" : s;
-}
 
 void write_table(const sabpi::ExplicitDfa& dfa, std::ostream& out) {
   std::string s = "aps:";
@@ -61,31 +50,111 @@ void write_table(const sabpi::ExplicitDfa& dfa, std::ostream& out) {
   }
 }
 
-void write_dot(const sabpi::ExplicitDfa& dfa, const std::string& formula, std::ostream& out) {
+// A cube over up to 64 atoms: the bits it fixes and their values; labelled as a conjunction
+// ("true" if it fixes none).
+struct WideCube {
+  std::uint64_t care = 0;
+  std::uint64_t value = 0;
+};
+
+std::string cube_label(const WideCube& cube, const std::vector<std::string>& atoms) {
+  std::string s;
+  for (std::size_t k = 0; k < atoms.size(); ++k) {
+    const std::uint64_t bit = std::uint64_t{1} << k;
+    if ((cube.care & bit) == 0) continue;
+    if (!s.empty()) s += " & ";
+    if ((cube.value & bit) == 0) s += '!';
+    s += atoms[k];
+  }
+  return s.empty() ? "true" : s;
+}
+
+// The Graphviz drawing from the translator's raw DFA (any number of atoms up to 64): edges
+// grouped by target in order of first appearance, one cube per diagram path (low branch
+// first), as ExplicitDfa::guards gives them.
+void write_dot(const sabpi::detail::DfaData& dfa, const std::string& formula, std::ostream& out) {
+  const std::size_t n = dfa.roots.size();
+  std::vector<std::vector<std::pair<std::uint32_t, std::vector<WideCube>>>> guards(n);
+  std::vector<std::vector<std::uint32_t>> preds(n);
+  for (std::uint32_t q = 0; q < n; ++q) {
+    auto& g = guards[q];
+    std::vector<std::pair<sabpi::detail::DdRef, WideCube>> stack{{dfa.roots[q], WideCube{}}};
+    while (!stack.empty()) {
+      const auto [r, cube] = stack.back();
+      stack.pop_back();
+      if (sabpi::detail::dd_is_leaf(r)) {
+        const std::uint32_t t = sabpi::detail::dd_value(r);
+        auto it = std::find_if(g.begin(), g.end(), [&](const auto& e) { return e.first == t; });
+        if (it == g.end()) {
+          g.emplace_back(t, std::vector<WideCube>{});
+          it = std::prev(g.end());
+          preds[t].push_back(q);
+        }
+        it->second.push_back(cube);
+        continue;
+      }
+      const sabpi::detail::DdNode& node = dfa.table.node(r);
+      const std::uint64_t bit = std::uint64_t{1} << node.var;
+      stack.push_back({node.hi, WideCube{cube.care | bit, cube.value | bit}});
+      stack.push_back({node.lo, WideCube{cube.care | bit, cube.value}});
+    }
+  }
+  // Traps: states from which no accepting state is reachable.
+  std::vector<std::uint8_t> trap(n, 1);
+  std::vector<std::uint32_t> work;
+  for (std::uint32_t q = 0; q < n; ++q) {
+    if (dfa.accepting[q] != 0) {
+      trap[q] = 0;
+      work.push_back(q);
+    }
+  }
+  while (!work.empty()) {
+    const std::uint32_t q = work.back();
+    work.pop_back();
+    for (std::uint32_t p : preds[q]) {
+      if (trap[p] != 0) {
+        trap[p] = 0;
+        work.push_back(p);
+      }
+    }
+  }
   std::string escaped;
   for (char c : formula) {
     if (c == '"' || c == '\\') escaped += '\\';
-    escaped += c;
+    escaped += c == '\n' || c == '\r' ? ' ' : c;
   }
   out << "digraph dfa {\n  rankdir=LR;\n  label=\"" << escaped << "\";\n"
-      << "  node [shape=circle];\n  start [shape=point];\n  start -> " << dfa.initial() << ";\n";
-  for (sabpi::AutomatonState q = 0; q < dfa.num_states(); ++q) {
-    if (dfa.is_accepting(q)) out << "  " << q << " [shape=doublecircle];\n";
-    if (dfa.is_trap(q)) out << "  " << q << " [style=filled, fillcolor=gray80];\n";
+      << "  node [shape=circle];\n  start [shape=point];\n  start -> " << dfa.initial << ";\n";
+  for (std::uint32_t q = 0; q < n; ++q) {
+    if (dfa.accepting[q] != 0) out << "  " << q << " [shape=doublecircle];\n";
+    if (trap[q] != 0) out << "  " << q << " [style=filled, fillcolor=gray80];\n";
   }
-  for (sabpi::AutomatonState q = 0; q < dfa.num_states(); ++q) {
-    for (const sabpi::Guard& g : dfa.guards(q)) {
+  for (std::uint32_t q = 0; q < n; ++q) {
+    for (const auto& [target, cubes] : guards[q]) {
       std::string label;
-      for (const sabpi::LetterCube& c : g.cubes) {
+      for (const WideCube& c : cubes) {
         if (!label.empty()) label += " | ";
-        const std::string term = cube_label(c, dfa.atoms());
-        label +=
-            g.cubes.size() > 1 && term.find('&') != std::string::npos ? "(" + term + ")" : term;
+        const std::string term = cube_label(c, dfa.atoms);
+        label += cubes.size() > 1 && term.find('&') != std::string::npos ? "(" + term + ")" : term;
       }
-      out << "  " << q << " -> " << g.target << " [label=\"" << label << "\"];\n";
+      out << "  " << q << " -> " << target << " [label=\"" << label << "\"];\n";
     }
   }
   out << "}\n";
+}
+
+// The whole of `path` ("-": standard input), or a UsageError naming it.
+std::string read_formula_file(const std::string& path) {
+  if (path == "-") {
+    std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
+    if (std::cin.bad()) throw sabpi::cli::UsageError("cannot read the formula from standard input");
+    return text;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw sabpi::cli::UsageError("cannot open the formula file '" + path + "'");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw sabpi::cli::UsageError("cannot read the formula file '" + path + "'");
+  return text;
 }
 
 }  // namespace
@@ -97,6 +166,8 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
       "Letters are bitmasks over the atoms in order of first appearance.");
   struct Options {
     std::string formula;
+    std::string file;
+    std::string method = "automatic";
     std::string format = "table";
     std::string syntax = "standard";
     // About 2 KB per explored state: 100k states stay well under a gigabyte (the library's own
@@ -117,35 +188,57 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
                   "give up (status 1) after exploring this many unminimised states")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("formula", opt->formula, "the LTLf formula (quote it)")->required();
+  cmd->add_option("--method", opt->method,
+                  "automatic: progression, then the compositional translation if progression "
+                  "explores more than 20000 states; progression; compositional (docs/ltlf.md)")
+      ->check(CLI::IsMember({"automatic", "progression", "compositional"}))
+      ->capture_default_str();
+  auto* file = cmd->add_option("--file", opt->file,
+                               "read the formula from this file ('-': standard input), of any "
+                               "length; blanks and line breaks are spaces");
+  auto* text = cmd->add_option("formula", opt->formula, "the LTLf formula (quote it)");
+  file->excludes(text);
+  text->excludes(file);
   return [opt] {
+    if (opt->file.empty() && opt->formula.empty()) {
+      throw sabpi::cli::UsageError("give a formula, or --file FILE ('-' for standard input)");
+    }
+    const std::string source = opt->file.empty() ? opt->formula : read_formula_file(opt->file);
     const auto syntax =
         opt->syntax == "spot" ? sabpi::ltlf::Syntax::spot : sabpi::ltlf::Syntax::standard;
     sabpi::ltlf::Formula formula;
     try {
-      formula = sabpi::ltlf::parse(opt->formula, syntax);
+      formula = sabpi::ltlf::parse(source, syntax);
     } catch (const sabpi::ltlf::ParseError& e) {
-      throw sabpi::cli::UsageError(e.what());
+      std::string what = e.what();
+      // A long formula's caret line is unreadable: keep the reason and the column only.
+      if (source.size() > 200) what = what.substr(0, what.find('\n'));
+      throw sabpi::cli::UsageError(what);
     }
-    if (opt->format == "table" && sabpi::ltlf::atoms(formula).size() > 24) {
+    const std::size_t num_atoms = sabpi::ltlf::atoms(formula).size();
+    if (opt->format == "table" && num_atoms > 24) {
       throw sabpi::cli::UsageError(
           "the table lists 2^|aps| letters per state: use --format dot beyond 24 atoms");
     }
-    std::optional<sabpi::ExplicitDfa> translated;
+    const auto method = opt->method == "progression" ? sabpi::ltlf::TranslationMethod::progression
+                        : opt->method == "compositional"
+                            ? sabpi::ltlf::TranslationMethod::compositional
+                            : sabpi::ltlf::TranslationMethod::automatic;
+    std::optional<sabpi::detail::DfaData> translated;
     try {
-      translated.emplace(sabpi::ltlf::to_dfa(formula, {.max_states = opt->max_states}));
+      translated.emplace(
+          sabpi::ltlf::to_dfa_data(formula, {.max_states = opt->max_states, .method = method}));
     } catch (const std::invalid_argument& e) {
-      throw sabpi::cli::UsageError(e.what());  // e.g. more than 32 atoms
+      throw sabpi::cli::UsageError(e.what());  // more than 64 atoms
     } catch (const std::length_error&) {
       std::cerr << "sabpi ltlf: more than " << opt->max_states
                 << " states explored before minimisation; raise --max-states to go on\n";
       return sabpi::cli::exit_failure;
     }
-    const sabpi::ExplicitDfa& dfa = *translated;
     if (opt->format == "dot") {
-      write_dot(dfa, opt->formula, std::cout);
+      write_dot(*translated, source, std::cout);
     } else {
-      write_table(dfa, std::cout);
+      write_table(sabpi::ExplicitDfa(std::move(*translated)), std::cout);
     }
     std::cout.flush();
     return std::cout ? sabpi::cli::exit_success : sabpi::cli::exit_failure;
