@@ -6,9 +6,11 @@
 # Each test fuzzes for SABPI_FUZZ_SECONDS (60) and fails on any crash, leak, sanitizer report,
 # 2 GB of memory or a 25 s input (generous: CI shares its cores).
 set(SABPI_FUZZ_SECONDS 60 CACHE STRING "How long each quality.fuzz.<target> test fuzzes, seconds")
-set(_fuzz_targets ltlf_parse ltlf_to_dfa bench_csv cli_args)
+set(_fuzz_targets ltlf_parse ltlf_to_dfa bench_csv cli_args ltlf_file)
 # cli_args drives the real `sabpi ltlf` through the tool's registry.
 set(_extra_sources_cli_args "${PROJECT_SOURCE_DIR}/tools/sabpi/ltlf_command.cpp")
+# ltlf_file drives `sabpi ltlf --file` the same way.
+set(_extra_sources_ltlf_file "${PROJECT_SOURCE_DIR}/tools/sabpi/ltlf_command.cpp")
 
 find_program(SABPI_FUZZ_CLANGXX NAMES clang++-14 DOC "clang++ 14, with libFuzzer (libclang-rt-14-dev)")
 if(NOT SABPI_FUZZ_CLANGXX)
