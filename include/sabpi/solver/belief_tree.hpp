@@ -26,6 +26,7 @@ struct Statistics {
   std::uint64_t truncated = 0;          ///< propagations stopped early by an invalid state
   std::uint64_t skipped = 0;            ///< selected nodes that had meanwhile reached value 1
   std::uint64_t replays = 0;            ///< Explore steps that replayed a witness (SaBPI)
+  std::uint64_t witnesses = 0;          ///< nodes filed as witnesses (SaBPI)
   std::uint64_t integration_steps = 0;  ///< calls to the dynamics' step
   std::size_t nodes = 0;
   std::size_t actions = 0;

@@ -513,6 +513,7 @@ class BeliefTreePlanner {
       if (node.best != no_id &&
           node.value.value > Semantics::leaf(model, node.data.belief).value + 1e-12) {
         witness_[n] = true;
+        ++stats_.witnesses;
         const std::uint32_t m = mode_of(n);
         while (witnesses_.size() <= m) witnesses_.emplace_back(WitnessIndex(metric_));
         witnesses_[m].insert(node.data.x, n);
