@@ -34,6 +34,7 @@
 #include <sabpi/problem/problem.hpp>
 #include <sabpi/random/rng.hpp>
 #include <sabpi/sampler/uniform_sampler.hpp>
+#include <sabpi/scenario/scenario.hpp>
 #include <sabpi/solver/make_sabpi.hpp>
 #include <sabpi/solver/sabpi.hpp>
 #include <sabpi/spatial/spatial.hpp>

@@ -40,12 +40,24 @@ struct ObservationRegion {
   ObservationModel model;
 };
 
+/// \brief How a run's success is read from its automaton states (docs/semantics.md).
+///
+/// `absorbing` (the default, the paper's reading): accepting automaton states absorb, so once
+/// the trace satisfies the task for some environment state, that mass is success for good,
+/// even if the trace later leaves acceptance. `trace` (the plain LTLf reading): the automaton
+/// keeps stepping, and a run succeeds iff its whole finite trace, up to where the policy stops,
+/// is accepted. Under `trace` the value of a stop is still its accepted mass, and an action can
+/// lose accepted mass; values stay exact because a node's value is the maximum of stopping
+/// and its best action.
+enum class Acceptance { absorbing, trace };
+
 /// \brief PO-HMM x DFA: labels L(r, e), observation regions with Z_k(o | e), memory bits,
 /// the DFA jump and the Bayes update on the joint (q, e) belief (DESIGN §2). Models
 /// `BeliefModel`.
 ///
-/// Accepting automaton states absorb: once the trace satisfies the task for some e, that
-/// mass is success for good (as in the paper). Not thread-safe: planning interns beliefs.
+/// By default accepting automaton states absorb (`Acceptance`): once the trace satisfies the
+/// task for some e, that mass is success for good (as in the paper); `set_acceptance` chooses
+/// the plain trace reading. Not thread-safe: planning interns beliefs.
 template <class StateT, Automaton A, class R = Region>
 class PoHmm {
  public:
@@ -252,8 +264,14 @@ class PoHmm {
   }
 
   AutomatonState automaton_step(AutomatonState q, RegionMask occupancy, std::size_t e) const {
-    return automaton_.is_accepting(q) ? q : automaton_.next(q, letter(occupancy, e));
+    if (acceptance_ == Acceptance::absorbing && automaton_.is_accepting(q)) return q;
+    return automaton_.next(q, letter(occupancy, e));
   }
+
+  /// Chooses how accepting states are read; set it before planning (beliefs already interned
+  /// were stepped under the previous reading).
+  void set_acceptance(Acceptance a) { acceptance_ = a; }
+  Acceptance acceptance() const { return acceptance_; }
 
   std::uint32_t sample_observations(RegionMask regions, std::size_t e, Rng& rng) const {
     std::uint32_t code = 0, radix = 1;
@@ -397,6 +415,7 @@ class PoHmm {
   static constexpr BeliefId none_ = ~BeliefId{0};
 
   A automaton_;
+  Acceptance acceptance_ = Acceptance::absorbing;
   Environment environment_;
   Propositions propositions_;
   std::vector<LabeledRegion<R>> labeled_;

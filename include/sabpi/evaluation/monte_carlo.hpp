@@ -25,14 +25,32 @@ struct MonteCarloResult {
   std::size_t mismatches = 0;
 };
 
+/// One integration step of a Monte-Carlo run, as `evaluate_policy` reports it to an observer.
+template <class State, class Control>
+struct ExecutionStep {
+  std::size_t run = 0;
+  std::size_t env = 0;         ///< the run's true environment state
+  double time = 0;             ///< seconds since the start (0: the start state, no control yet)
+  const State* x = nullptr;    ///< the state reached
+  const Control* u = nullptr;  ///< the control that led here (nullptr at time 0)
+  RegionMask occupancy = 0;    ///< labeled regions containing x
+  AutomatonState q = 0;        ///< the automaton state after x
+  RegionMask observed = 0;     ///< observation regions first entered at x ...
+  std::uint32_t outcome = 0;   ///< ... and the outcome code sampled there
+};
+
 /// \brief Executes `policy` `runs` times: each run samples the true environment from the
 /// prior, integrates the policy's controls from its start with `dynamics` (never reading a
 /// state stored in the policy), steps the automaton on the true labels, samples each
 /// observation from Z(. | e), and follows the branch the observations select.
-template <Dynamics D, BeliefModelFor<D> M>
+///
+/// `observer(const ExecutionStep<State, Control>&)` sees the start and every integration step
+/// of every run (for dense trajectories); `finished(run, success, mismatch)` each run's end.
+template <Dynamics D, BeliefModelFor<D> M, class Observer, class Finished>
 MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
                                  const Policy<typename D::State, typename D::Control>& policy,
-                                 std::size_t runs, Rng rng) {
+                                 std::size_t runs, Rng rng, Observer&& observer,
+                                 Finished&& finished) {
   using State = typename D::State;
   MonteCarloResult result;
   result.runs = runs;
@@ -44,12 +62,15 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
     std::uint64_t visited = 0;
     PolicyExecutor executor(policy);
     bool broken = false;
+    double time = 0;
+    observer(ExecutionStep<State, typename D::Control>{run, e, time, &x, nullptr, occupancy, q});
     while (!executor.done() && !broken) {
       const auto u = executor.control();
       bool observed = false, guard = false;
       std::uint32_t outcome = 0;
       for (std::uint32_t i = 0; i < executor.steps(); ++i) {
         x = dynamics.step(x, u, policy.dt());
+        time += policy.dt();
         if (guard || !x.allFinite() || !dynamics.is_valid(x)) {
           broken = true;  // planning stops a control at its first guard, so must execution
           break;
@@ -66,6 +87,8 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
           visited |= fresh;
           observed = guard = true;
         }
+        observer(ExecutionStep<State, typename D::Control>{run, e, time, &x, &u, occupancy, q,
+                                                           fresh, fresh ? outcome : 0U});
       }
       if (!broken && !executor.advance(observed, outcome)) broken = true;
     }
@@ -73,6 +96,7 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
       ++result.mismatches;
     else if (model.is_accepting(q))
       ++result.successes;
+    finished(run, !broken && model.is_accepting(q), broken);
   }
   if (runs > 0) {
     const double p = static_cast<double>(result.successes) / static_cast<double>(runs);
@@ -80,6 +104,16 @@ MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
     result.standard_error = std::sqrt(p * (1 - p) / static_cast<double>(runs));
   }
   return result;
+}
+
+/// `evaluate_policy` without observers.
+template <Dynamics D, BeliefModelFor<D> M>
+MonteCarloResult evaluate_policy(const D& dynamics, const M& model,
+                                 const Policy<typename D::State, typename D::Control>& policy,
+                                 std::size_t runs, Rng rng) {
+  return evaluate_policy(
+      dynamics, model, policy, runs, std::move(rng), [](const auto&) {},
+      [](std::size_t, bool, bool) {});
 }
 
 /// `evaluate_policy` with the dynamics and the model of `problem` (e.g. `solver.problem()`).

@@ -32,6 +32,14 @@ concept PolicyJsonModel = requires(const M& m, std::size_t e) {
   { m.observation_regions()[e].model.outcome_names[e] } -> std::convertible_to<std::string>;
 };
 
+/// What a policy was made for: the problem's name and a hash of its content (for a problem
+/// file, `sabpi::cli::content_hash` of its bytes; empty for a built-in benchmark). Written as
+/// the policy's "problem" member when `name` is not empty.
+struct PolicySource {
+  std::string name;
+  std::string hash;
+};
+
 namespace detail {
 
 template <class Vector>
@@ -55,7 +63,7 @@ void write_json_vector(JsonWriter& w, const Vector& v) {
 template <class State, class Control, class Model>
 requires PolicyJsonModel<Model>
 void write_policy_json(std::ostream& out, const Policy<State, Control>& policy, const Model& model,
-                       int indent = 0) {
+                       int indent = 0, const PolicySource& source = {}) {
   const auto& env = model.environment();
   const auto& regions = model.observation_regions();
   const auto region_name = [&](std::size_t k) -> const std::string& {
@@ -76,6 +84,14 @@ void write_policy_json(std::ostream& out, const Policy<State, Control>& policy, 
   w.begin_object();
   w.member("format", "sabpi-policy");
   w.member("version", 1);
+  if (!source.name.empty()) {
+    w.key("problem").begin_object().member("name", source.name);
+    if (source.hash.empty())
+      w.key("hash").value(nullptr);
+    else
+      w.member("hash", source.hash);
+    w.end_object();
+  }
   w.member("value", policy.value());
   w.member("dt", policy.dt());
   w.key("start");
