@@ -9,6 +9,7 @@ packages=(
   doctest-dev mona                    # tests, MONA as the LTLf oracle
   libbenchmark-dev                    # benchmarks
   libcli11-dev nlohmann-json3-dev     # the sabpi command-line tool
+  libyaml-cpp-dev                     # the tool: problem files (docs/problem-files.md)
   librsvg2-bin                        # tests: renders the tool's SVG pictures to PNG
   zlib1g-dev                          # tests: decodes those PNGs (tests/render)
   valgrind                            # tests: the CLI under memcheck

@@ -58,6 +58,12 @@ foreach(_dir IN LISTS _children)
   set_property(TARGET ${_target} APPEND PROPERTY LINK_DEPENDS "${_DOCTEST_DISCOVER_TESTS_SCRIPT}")
 endforeach()
 
+# tests/scenario reads problem files with the tool's YAML reader (tools/sabpi/problem_file.hpp).
+if(TARGET test_scenario)
+  find_package(yaml-cpp REQUIRED)
+  target_link_libraries(test_scenario PRIVATE yaml-cpp)
+endif()
+
 # tests/render renders the tool's SVG pictures with rsvg-convert and decodes the PNGs with zlib.
 # Either one missing fails those tests with a message to run scripts/install-deps.sh.
 if(TARGET test_render)

@@ -6,9 +6,11 @@
 # Each test fuzzes for SABPI_FUZZ_SECONDS (60) and fails on any crash, leak, sanitizer report,
 # 2 GB of memory or a 25 s input (generous: CI shares its cores).
 set(SABPI_FUZZ_SECONDS 60 CACHE STRING "How long each quality.fuzz.<target> test fuzzes, seconds")
-set(_fuzz_targets ltlf_parse ltlf_to_dfa bench_csv cli_args)
+set(_fuzz_targets ltlf_parse ltlf_to_dfa bench_csv cli_args problem_file policy_json)
 # cli_args drives the real `sabpi ltlf` through the tool's registry.
 set(_extra_sources_cli_args "${PROJECT_SOURCE_DIR}/tools/sabpi/ltlf_command.cpp")
+# problem_file reads YAML with yaml-cpp (tools/sabpi/problem_file.hpp).
+set(_extra_flags_problem_file -lyaml-cpp)
 
 find_program(SABPI_FUZZ_CLANGXX NAMES clang++-14 DOC "clang++ 14, with libFuzzer (libclang-rt-14-dev)")
 if(NOT SABPI_FUZZ_CLANGXX)
@@ -36,9 +38,13 @@ list(JOIN _flags "|" _flags)
 foreach(_target IN LISTS _fuzz_targets)
   set(_sources "${CMAKE_CURRENT_SOURCE_DIR}/${_target}.cpp" ${_extra_sources_${_target}})
   list(JOIN _sources "|" _sources)
+  set(_target_flags "${_flags}")
+  foreach(_extra IN LISTS _extra_flags_${_target})
+    string(APPEND _target_flags "|${_extra}")
+  endforeach()
   add_test(NAME quality.fuzz.${_target}
            COMMAND "${CMAKE_COMMAND}" "-DCXX=${SABPI_FUZZ_CLANGXX}" "-DSOURCES=${_sources}"
-                   "-DFLAGS=${_flags}" "-DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+                   "-DFLAGS=${_target_flags}" "-DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}"
                    "-DNAME=${_target}" "-DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_target}"
                    "-DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_target}"
                    "-DSECONDS=${SABPI_FUZZ_SECONDS}" -P "${PROJECT_SOURCE_DIR}/cmake/RunFuzz.cmake")

@@ -35,6 +35,7 @@
 #include "bench_files.hpp"
 #include "command_registry.hpp"
 #include "environments.hpp"
+#include "problem_file.hpp"
 
 namespace {
 
@@ -48,6 +49,7 @@ KnownNames known_names() {
 
 struct BenchOptions {
   std::string envs = "all";
+  std::vector<std::string> problems;  // --problems FILE...: problem files instead of --envs
   std::string algorithms = "all";
   std::optional<std::uint64_t> trials;
   std::optional<double> seconds;
@@ -245,7 +247,7 @@ RunResult solve_with(sabpi::Problem<D, M> problem, const sabpi::SolverParams& pa
 
 RunResult run_one(const GridRun& run, std::uint64_t prior_seed, const sabpi::SolverParams& params,
                   const sabpi::Limits& limits, RunProgress& progress) {
-  return sabpi::cli::with_environment(run.env, {prior_seed, {}}, [&](auto problem) {
+  const auto solve = [&](auto problem) {
     using P = decltype(problem);
     using D = typename P::DynamicsType;
     using M = typename P::ModelType;
@@ -253,12 +255,17 @@ RunResult run_one(const GridRun& run, std::uint64_t prior_seed, const sabpi::Sol
       return solve_with<typename decltype(solver)::type>(std::move(problem), params, limits,
                                                          progress);
     });
-  });
+  };
+  if (const auto* file = sabpi::cli::BenchProblems::instance().find(run.env))
+    return sabpi::with_problem(file->scenario, solve);  // its prior is the file's
+  return sabpi::cli::with_environment(run.env, {prior_seed, {}}, solve);
 }
 
 double oracle_bound(const std::string& env, std::uint64_t prior_seed) {
-  return sabpi::cli::with_environment(
-      env, {prior_seed, {}}, [](auto problem) { return sabpi::oracle_upper_bound(problem).value; });
+  const auto bound = [](auto problem) { return sabpi::oracle_upper_bound(problem).value; };
+  if (const auto* file = sabpi::cli::BenchProblems::instance().find(env))
+    return sabpi::with_problem(file->scenario, bound);
+  return sabpi::cli::with_environment(env, {prior_seed, {}}, bound);
 }
 
 std::ofstream open_output(const std::string& path) {
@@ -272,7 +279,9 @@ int run_grid(const BenchOptions& opt) {
   if (!opt.trials) throw UsageError("--trials N is required");
   if (!opt.seconds && !opt.iterations)
     throw UsageError("one of --time or --iterations is required");
-  const auto envs = select(opt.envs, sabpi::cli::environment_names(), "--envs");
+  const auto envs = opt.problems.empty()
+                        ? select(opt.envs, sabpi::cli::environment_names(), "--envs")
+                        : sabpi::cli::BenchProblems::instance().load(opt.problems);
   const auto algorithms = select(opt.algorithms, sabpi::cli::algorithm_names(), "--algorithms");
   Shard shard;
   if (!opt.shard.empty()) {
@@ -422,7 +431,11 @@ SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
       "SECONDS>0");
   const CLI::Validator shard_check([](std::string& s) { return shard_error(s); }, "i/n");
 
-  cmd->add_option("--envs", opt->envs, env_help)->capture_default_str();
+  auto* envs_option = cmd->add_option("--envs", opt->envs, env_help)->capture_default_str();
+  cmd->add_option("--problems", opt->problems,
+                  "problem files (docs/problem-files.md) instead of --envs; a file's runs are "
+                  "named by its 'name' and keep its prior in every trial")
+      ->excludes(envs_option);
   cmd->add_option("--algorithms", opt->algorithms, alg_help)->capture_default_str();
   cmd->add_option("--trials", opt->trials, "number of trials (randomised priors)")
       ->check(at_least(1));

@@ -32,6 +32,7 @@
 #include "command_registry.hpp"
 #include "environments.hpp"
 #include "policy_svg.hpp"
+#include "problem_file.hpp"
 #include "progress.hpp"
 
 namespace {
@@ -41,6 +42,9 @@ constexpr double default_seconds = 10.0;
 
 struct PlanOptions {
   std::string env;
+  std::string problem;       // --problem FILE (docs/problem-files.md) instead of --env
+  std::string acceptance;    // --acceptance, overriding the file's
+  std::string problem_hash;  // the file's content hash, written into --policy-json
   std::string algorithm = "sabpi";
   std::optional<std::uint64_t> prior_seed;  // randomised prior (DESIGN §5)
   std::string prior;                        // "paper", "paper-b" or empty
@@ -175,7 +179,8 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
 
   bool policy_written = true;
   if (policy_file.is_open()) {
-    sabpi::write_policy_json(policy_file, policy, solver->problem().model);
+    sabpi::write_policy_json(policy_file, policy, solver->problem().model, 0,
+                             {opt.env, opt.problem_hash});
     policy_file.close();
     policy_written = !policy_file.fail();
   }
@@ -316,9 +321,17 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       },
       "SECONDS>=0");
 
-  cmd->add_option("--env", opt->env, env_help)
-      ->required()
-      ->check(CLI::IsMember(sabpi::cli::environment_names()));
+  auto* env_option = cmd->add_option("--env", opt->env, env_help)
+                         ->check(CLI::IsMember(sabpi::cli::environment_names()));
+  cmd->add_option("--problem", opt->problem,
+                  "solve the problem this file describes instead of a built-in one "
+                  "(docs/problem-files.md)")
+      ->excludes(env_option);
+  cmd->add_option("--acceptance", opt->acceptance,
+                  "absorbing: accepting automaton states absorb (the paper's reading, the "
+                  "default); trace: a run succeeds iff its whole trace up to the stop is "
+                  "accepted (docs/semantics.md); overrides a problem file's")
+      ->check(CLI::IsMember({"absorbing", "trace"}));
   std::string algorithm_help = "the planner:";
   for (const sabpi::cli::NamedEntry& a : sabpi::cli::algorithms)
     algorithm_help += "\n  " + std::string(a.name) + ": " + std::string(a.summary);
@@ -385,14 +398,31 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                   "file");
   cmd->add_flag("--quiet,-q", opt->quiet, "no progress line on stderr");
 
-  return [opt] {
+  return [opt, cmd] {
+    std::optional<sabpi::cli::ProblemFile> file;
+    if (!opt->problem.empty()) {
+      if (opt->prior_seed || !opt->prior.empty())
+        throw sabpi::cli::UsageError(
+            "plan: --prior-seed and --prior need --env (a problem "
+            "file states its own prior)");
+      file = sabpi::cli::load_problem_option(*cmd, opt->problem, opt->params, opt->seed,
+                                             opt->acceptance);
+      opt->env = file->scenario.name;
+      opt->problem_hash = file->content_hash;
+    } else if (opt->env.empty()) {
+      throw sabpi::cli::UsageError("plan: give --env NAME or --problem FILE");
+    }
     opt->params.seed = opt->seed;
     try {
       opt->params.validate();
     } catch (const sabpi::ValidationError& e) {
       throw as_usage_error(e);
     }
+    if (file)
+      return sabpi::with_problem(file->scenario,
+                                 [&](auto problem) { return run_plan(std::move(problem), *opt); });
     return sabpi::cli::with_environment(opt->env, {opt->prior_seed, opt->prior}, [&](auto problem) {
+      if (opt->acceptance == "trace") problem.model.set_acceptance(sabpi::Acceptance::trace);
       return run_plan(std::move(problem), *opt);
     });
   };
