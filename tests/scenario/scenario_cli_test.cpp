@@ -104,11 +104,11 @@ TEST_SUITE("scenario") {
     if (!sabpi::test::have_cli()) return;
     // Every row of `bench --problems` is the run `plan --problem` makes with that row's seed.
     const auto csv = sabpi::test::scratch("bench.csv");
-    const auto r = sabpi::test::run("bench --problems " + example("fork") + " " +
-                                    example("door-key") +
-                                    " --algorithms sabpi --trials 2 --iterations 6 --no-bound -q "
-                                    "--csv " +
-                                    sabpi::test::shell_quote(csv.string()) + " 2>&1");
+    const auto r =
+        sabpi::test::run("bench --problems " + example("fork") + " " + example("door-key") +
+                         " --algorithms sabpi --trials 2 --iterations 6 --no-bound -q "
+                         "--csv " +
+                         sabpi::test::shell_quote(csv.string()) + " 2>&1");
     REQUIRE_MESSAGE(r.status == 0, r.out);
     std::ifstream in(csv);
     std::string line;
@@ -120,8 +120,8 @@ TEST_SUITE("scenario") {
       std::stringstream cells(line);
       for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
       REQUIRE(f.size() == 11);  // env,algorithm,trial,seed,prior_seed,time_limit,value,...
-      const auto plan = plan_json("--problem " + example(f[0]) + " --seed " + f[3] +
-                                  " --iterations 6");
+      const auto plan =
+          plan_json("--problem " + example(f[0]) + " --seed " + f[3] + " --iterations 6");
       CHECK(plan["value"].get<double>() == std::stod(f[6]));
       CHECK(plan["iterations"].get<std::uint64_t>() == std::stoull(f[8]));
       CHECK(plan["nodes"].get<std::uint64_t>() == std::stoull(f[9]));
