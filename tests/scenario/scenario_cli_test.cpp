@@ -93,6 +93,13 @@ TEST_SUITE("scenario") {
     CHECK(first.rfind("0,key", 0) == 0);
     CHECK(first.find(",0,1,1,0,0,\"\",\"\",0") != std::string::npos);
 
+    // Under another acceptance reading it is another problem: refused too.
+    const auto trace = sabpi::test::run("simulate --problem " + example("door-key") +
+                                        " --acceptance trace --policy " +
+                                        sabpi::test::shell_quote(policy.string()) + " 2>&1");
+    CHECK(trace.status == 2);
+    CHECK(trace.out.find("+trace") != std::string::npos);
+
     // The same policy on another problem is refused.
     const auto other = sabpi::test::run("simulate --problem " + example("fork") + " --policy " +
                                         sabpi::test::shell_quote(policy.string()) + " 2>&1");

@@ -828,6 +828,17 @@ inline ProblemFile read_problem_file(const std::string& path) {
   return parse_problem(text.str(), path);
 }
 
+/// \brief Applies a command line's `--acceptance` ("absorbing", "trace"; empty: none) to
+/// `file`. A reading other than the file's own is part of the problem a policy is made for,
+/// so it is appended to the content hash ("+trace", "+absorbing").
+inline void override_acceptance(ProblemFile& file, const std::string& acceptance) {
+  if (acceptance.empty()) return;
+  const Acceptance a = acceptance == "trace" ? Acceptance::trace : Acceptance::absorbing;
+  if (a == file.scenario.acceptance) return;
+  file.scenario.acceptance = a;
+  file.content_hash += "+" + acceptance;
+}
+
 /// \brief Reads `path` for a command's `--problem FILE`: solver parameters the file fixes are
 /// applied to `params` (and `seed`) unless the command line gave the same option
 /// (`--k`, `--c`, `--t-prop`, `--dt`, `--nn-approximation`, `--seed`), which wins.
@@ -845,8 +856,7 @@ ProblemFile load_problem_option(const CLI::App& cmd, const std::string& path, Pa
   if (s.nn_approximation && !given("--nn-approximation"))
     params.nn_approximation = *s.nn_approximation;
   if (s.seed && !given("--seed")) seed = *s.seed;
-  if (acceptance == "absorbing") file.scenario.acceptance = Acceptance::absorbing;
-  if (acceptance == "trace") file.scenario.acceptance = Acceptance::trace;
+  override_acceptance(file, acceptance);
   return file;
 }
 

@@ -162,8 +162,7 @@ SABPI_REGISTER_COMMAND(simulate, [](CLI::App& parent) -> sabpi::cli::Run {
       ->check(CLI::IsMember({"absorbing", "trace"}));
   return [opt] {
     sabpi::cli::ProblemFile file = sabpi::cli::read_problem_file(opt->problem);
-    if (opt->acceptance == "trace") file.scenario.acceptance = sabpi::Acceptance::trace;
-    if (opt->acceptance == "absorbing") file.scenario.acceptance = sabpi::Acceptance::absorbing;
+    sabpi::cli::override_acceptance(file, opt->acceptance);
     return sabpi::with_problem(file.scenario,
                                [&](auto problem) { return simulate(problem, file, *opt); });
   };
