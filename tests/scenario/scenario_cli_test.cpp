@@ -53,7 +53,7 @@ TEST_SUITE("scenario") {
     const auto r = sabpi::test::run("plan --problem " + sabpi::test::shell_quote(path.string()) +
                                     " --iterations 1 2>&1");
     CHECK(r.status == 2);
-    CHECK(r.out.find("bad.yaml:4:36: hidden.booleans[0].prior: must be in [0, 1], got 1.3") !=
+    CHECK(r.out.find("bad.yaml:4:38: hidden.booleans[0].prior: must be in [0, 1], got 1.3") !=
           std::string::npos);
     const auto missing = sabpi::test::run("plan --problem /nonexistent.yaml 2>&1");
     CHECK(missing.status == 2);

@@ -136,12 +136,12 @@ TEST_SUITE("scenario") {
     CHECK(s.regions[0].label == std::vector<std::string>{"goal"});
     REQUIRE(s.regions[1].hidden.size() == 1);
     CHECK(s.regions[1].hidden[0].holds == std::vector<bool>{false, true});
-    sabpi::with_problem(s, [](auto p) {
-      // The gate is labelled obs only where blocked (e = 1).
-      const auto inside = p.model.occupancy(decltype(p.start)(5, 5));
-      CHECK(inside == 2U);
-      return 0;
-    });
+    const auto p = sabpi::make_problem<sabpi::SingleIntegrator<2>>(s);
+    // The gate (region 1) is labelled obs only where blocked (e = 1).
+    CHECK(p.model.occupancy(Eigen::Vector2d(5, 5)) == 2U);
+    CHECK(p.model.label(1, 0) == 0U);
+    CHECK(p.model.label(1, 1) == p.model.letter_of({"obs"}));
+    CHECK(p.model.label(0, 0) == p.model.letter_of({"goal"}));
   }
 
   TEST_CASE("errors_name_file_line_column_and_key_path") {
@@ -154,18 +154,18 @@ TEST_SUITE("scenario") {
     };
     CHECK(error_of(minimal).empty());
     CHECK(error_of(with("prior: 0.25", "prior: 1.3")) ==
-          "t.yaml:6:29: hidden.booleans[0].prior: must be in [0, 1], got 1.3");
+          "t.yaml:6:30: hidden.booleans[0].prior: must be in [0, 1], got 1.3");
     CHECK(error_of(with("label: [goal]", "label: [goal]\n    colour: red")) ==
           "t.yaml:11:5: regions[0].colour: unknown key (expected one of: name, shape, label)");
     CHECK(error_of(with("radius: 1", "radius: -1")) ==
-          "t.yaml:12:60: regions[1].shape.ball.radius: must be >= 0, got -1");
+          "t.yaml:12:58: regions[1].shape.ball.radius: must be >= 0, got -1");
     CHECK(error_of(with("upper: [9, 9]", "upper: [9, 7]")) ==
-          "t.yaml:9:53: regions[0].shape.box.upper[1]: must exceed lower (8), got 7");
+          "t.yaml:9:59: regions[0].shape.box.upper[1]: must exceed lower (8), got 7");
     CHECK(error_of(with("{obs: blocked}", "{obs: open}")) ==
-          "t.yaml:13:19: regions[1].label.obs: 'open' is not a hidden variable (declared under "
+          "t.yaml:13:18: regions[1].label.obs: 'open' is not a hidden variable (declared under "
           "hidden.booleans)");
     CHECK(error_of(with("dimension: 2", "dimension: 4")) ==
-          "t.yaml:2:47: robot.dimension: must be in [2, 3], got 4");
+          "t.yaml:2:46: robot.dimension: must be in [2, 3], got 4");
     CHECK(error_of(with("start: [1, 1]", "start: [1]")) ==
           "t.yaml:15:8: start: needs 2 numbers, got 1");
     CHECK(error_of(with("start: [1, 1]", "start: [1, x]")) ==
@@ -177,7 +177,8 @@ TEST_SUITE("scenario") {
     CHECK(error_of(with("\"!obs U goal\"", "\"!obs U goal & F key\""))
               .rfind("t.yaml:14:7: task: the task's atom 'key'", 0) == 0);
     CHECK(error_of(with("start: [1, 1]", "start: [1, 11]")) ==
-          "t.yaml:15:8: start: start = 1 11: is not a valid state (bounds, obstacles or limits)");
+          "t.yaml:15:8: start: is not a valid state of the robot (outside its limits or inside an "
+          "obstacle)");
     CHECK(error_of("name: [a\n") == "t.yaml:2:1: not valid YAML: end of sequence flow not found");
     CHECK(error_of("") == "t.yaml: the file is empty");
   }

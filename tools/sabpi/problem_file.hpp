@@ -787,6 +787,9 @@ inline void document(const Reader& r, const YAML::Node& root, ProblemFile& out) 
     r.fail(Reader::get(root, "task"), "task",
            std::string(e.what()) + " (list atoms no region carries under 'propositions')");
   } catch (const ValidationError& e) {
+    if (e.field() == "start")
+      r.fail(Reader::get(root, "start"), "start",
+             "is not a valid state of the robot (outside its limits or inside an obstacle)");
     r.fail(at(e.field()), e.field(), e.what());
   }
 }
