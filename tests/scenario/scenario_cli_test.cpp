@@ -49,7 +49,8 @@ TEST_SUITE("scenario") {
     const auto path = sabpi::test::scratch("bad.yaml");
     std::ofstream(path) << "name: bad\nrobot: {model: single_integrator, dimension: 2}\n"
                            "workspace: {lower: [0, 0], upper: [1, 1]}\n"
-                           "hidden: {booleans: [{name: a, prior: 1.3}]}\n";
+                           "hidden: {booleans: [{name: a, prior: 1.3}]}\n"
+                           "task: F a\nstart: [0.5, 0.5]\nsample: {lower: [0, 0], upper: [1, 1]}\n";
     const auto r = sabpi::test::run("plan --problem " + sabpi::test::shell_quote(path.string()) +
                                     " --iterations 1 2>&1");
     CHECK(r.status == 2);
