@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sabpi-bench: main
 // Convergence: for each problem and each seed, does SaBPI reach the optimum, and how soon?
 //

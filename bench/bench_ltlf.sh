@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # sabpi ltlf against MONA on LTLf formula files: wall-clock time per formula for both (process
 # start included), in the same run, and the largest n per parametric family answered in time.
 #

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writes the MONA program (M2L-Str, the encoding of tests/ltlf/mona_oracle.hpp) of an LTLf
 // formula file in Spot syntax to standard output; used by bench/bench_ltlf.sh.
 #include <fstream>

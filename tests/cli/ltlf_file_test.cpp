@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `sabpi ltlf --file`: a formula from a file or standard input, of any length (beyond the
 // 128 KB an argument may have), and the atoms beyond a planner's 32.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The tool's outputs survive mistakes and interrupts (docs/reliability.md): a bad path fails
 // before anything is replaced, SIGINT and SIGTERM end with the policy so far written and
 // status 130, and options that do not apply or do not exist are usage errors naming them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: formula files, as `sabpi ltlf --file FILE` reads them.
 //
 // Input: the file's bytes. Any length goes to the parser in both syntaxes (a file has no

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: policy files read back (tools/sabpi/policy_file.hpp, docs/policy-json.md)
 // for the Fork benchmark's model.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: problem files (tools/sabpi/problem_file.hpp, docs/problem-files.md).
 //
 // Any input either parses into a Scenario whose problem builds, or throws ProblemFileError

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The LTLf translation against MONA on formulas of the public LTLf synthesis benchmarks
 // (tests/ltlf/data/README.md): the same language on non-empty traces and the same minimal size,
 // for the automatic method and for the compositional translation alone.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // quality.fault_injection: kills the `sabpi` tool at random points (during a solve, an
 // evaluation, between bench rows, while a merge or a plot writes) with SIGKILL, SIGINT, SIGTERM
 // or two SIGINTs, and checks that every output file on disk is then absent, the old version,

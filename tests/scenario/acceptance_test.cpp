@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Acceptance semantics (sabpi::Acceptance): absorbing versus trace, on a corridor where the
 // two differ, with values worked out by hand.
 //

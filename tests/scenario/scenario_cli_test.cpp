@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `sabpi plan --problem` and `sabpi simulate` on the real binary: the file route reports what
 // the built-in route does, bad files give status 2 with file:line:column, saved policies run
 // on their problem and are refused on another.

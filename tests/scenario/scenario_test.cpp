@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Problem files (tools/sabpi/problem_file.hpp) and the Scenario builder
 // (include/sabpi/scenario/scenario.hpp): the shipped benchmark files reproduce the built-in
 // benchmarks exactly, and bad files fail with file, line, column and key path.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // When solve() stops by itself: at value 1 (`target`, with no limit given) and when no node
 // can grow (`exhausted`); empty iterations do not use up an iteration limit.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ChunkedVector: growth never moves an element (references stay valid), indexing across
 // chunk boundaries, clear keeps the chunks, and the byte count.
 #include <sabpi/tree/chunked_vector.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Output files of the `sabpi` tool that are never seen half-written, and its handling of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Reads a policy written by `write_policy_json` (docs/policy-json.md, format "sabpi-policy",

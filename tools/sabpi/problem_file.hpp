@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Problem files (docs/problem-files.md): YAML (or JSON, its subset) read into a
@@ -277,8 +278,8 @@ inline Region shape(const Reader& r, const YAML::Node& n, const std::string& pat
       const auto k = static_cast<std::size_t>(i);
       if (!(b.lo[k] < b.hi[k]))
         r.fail(Reader::get(v, "upper")[k], index_path(key_path(p, "upper"), k),
-               "must exceed lower (" + detail::to_text(b.lo[k]) + "), got " +
-                   detail::to_text(b.hi[k]));
+               "must exceed lower (" + sabpi::detail::to_text(b.lo[k]) + "), got " +
+                   sabpi::detail::to_text(b.hi[k]));
     }
     return b;
   }
@@ -388,7 +389,7 @@ void check_ordered(const Reader& r, const YAML::Node& robot, std::string_view up
     if (!(lo[i] <= hi[i])) {
       const YAML::Node n = Reader::get(robot, upper_key);
       r.fail(n.IsDefined() ? n : robot, key_path("robot", upper_key),
-             "entry " + std::to_string(i) + " is below the lower bound " + detail::to_text(lo[i]));
+             "entry " + std::to_string(i) + " is below the lower bound " + sabpi::detail::to_text(lo[i]));
     }
 }
 
@@ -504,7 +505,7 @@ inline std::size_t robot(const Reader& r, const YAML::Node& n, Scenario& s) {
 inline std::size_t state_dimension(const Scenario& s) {
   return std::visit(
       [](const auto& p) {
-        using M = typename detail::scenario_model_of<std::decay_t<decltype(p)>>::type;
+        using M = typename sabpi::detail::scenario_model_of<std::decay_t<decltype(p)>>::type;
         return static_cast<std::size_t>(M::State::RowsAtCompileTime);
       },
       s.robot);
@@ -549,7 +550,7 @@ inline Hidden hidden(const Reader& r, const YAML::Node& n, Scenario& s) {
     double sum = 0;
     for (double q : priors) sum += q;
     if (std::abs(sum - 1.0) > probability_sum_tolerance)
-      r.fail(list, p, "the priors must sum to 1 (within 1e-9), got " + detail::to_text(sum));
+      r.fail(list, p, "the priors must sum to 1 (within 1e-9), got " + sabpi::detail::to_text(sum));
     s.environment = Environment(priors, h.names);
   }
   h.size = s.environment.size();
@@ -612,7 +613,7 @@ inline ObservationModel sensor(const Reader& r, const YAML::Node& n, const std::
     if (std::abs(sum - 1.0) > probability_sum_tolerance)
       r.fail(z, zp,
              "column " + std::to_string(e) + " (Z(. | " + s.environment.name(e) +
-                 ")) must sum to 1, got " + detail::to_text(sum));
+                 ")) must sum to 1, got " + sabpi::detail::to_text(sum));
   }
   return m;
 }
@@ -670,7 +671,7 @@ inline void document(const Reader& r, const YAML::Node& root, ProblemFile& out) 
     if (!(s.workspace_lower[i] < s.workspace_upper[i]))
       r.fail(Reader::get(ws, "upper")[i], index_path("workspace.upper", i),
              "must exceed workspace.lower[" + std::to_string(i) +
-                 "] = " + detail::to_text(s.workspace_lower[i]));
+                 "] = " + sabpi::detail::to_text(s.workspace_lower[i]));
 
   const YAML::Node obstacles = Reader::get(root, "obstacles");
   if (obstacles.IsDefined()) {
@@ -731,7 +732,7 @@ inline void document(const Reader& r, const YAML::Node& root, ProblemFile& out) 
     if (!(s.sample_lower[i] <= s.sample_upper[i]))
       r.fail(Reader::get(sample, "upper")[i], index_path("sample.upper", i),
              "is below sample.lower[" + std::to_string(i) +
-                 "] = " + detail::to_text(s.sample_lower[i]));
+                 "] = " + sabpi::detail::to_text(s.sample_lower[i]));
 
   const YAML::Node solver = Reader::get(root, "solver");
   if (solver.IsDefined()) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `sabpi simulate`: executes a saved policy (docs/policy-json.md) on the problem file it was
 // made for, from observations only, against hidden states sampled from the prior; reports the
 // success rate beside the policy's stored value and writes dense trajectories as CSV.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// Gaps: the smallest observe-then-choose problem. A wall with n gaps, some of them blocked;

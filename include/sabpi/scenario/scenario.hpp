@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// A planning problem as plain data (`Scenario`): the robot model and its parameters, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// A growable array that never moves its elements: fixed-size chunks instead of one block

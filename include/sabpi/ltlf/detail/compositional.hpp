@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// \file
 /// LTLf to minimal DFA compositionally, through backward automata.
