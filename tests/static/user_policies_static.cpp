@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <stop_token>
 #include <vector>
 
 namespace {
@@ -200,6 +201,7 @@ template class sabpi::BeliefTreePlanner<Robot, MinimalModel, MinimalSampler, Min
                                         sabpi::WorstCase, sabpi::BanditSubtree>;
 template class sabpi::MctsPw<Robot, MinimalModel, MinimalSampler>;
 template sabpi::MonteCarloResult sabpi::evaluate_policy<Robot, MinimalModel>(
-    const Robot&, const MinimalModel&, const sabpi::Policy<State, Control>&, std::size_t, Rng);
+    const Robot&, const MinimalModel&, const sabpi::Policy<State, Control>&, std::size_t, Rng,
+    std::stop_token);
 template sabpi::OracleResult sabpi::oracle_upper_bound<sabpi::Problem<Robot, MinimalModel>>(
     const sabpi::Problem<Robot, MinimalModel>&, const sabpi::OracleParams&);
