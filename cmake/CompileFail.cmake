@@ -2,14 +2,19 @@
 # cmake -DCOMPILER=<c++> -DSOURCE=<file.cpp> -DFLAGS=<flag|flag|...> -P CompileFail.cmake
 #
 # A negative compile test: passes iff compiling SOURCE fails and the compiler's diagnostics match
-# the CMake regular expression on SOURCE's first line, `// expect-error: <regex>`. The regex
+# the CMake regular expression on SOURCE's first line after its SPDX line,
+# `// expect-error: <regex>`. The regex
 # guards against the test passing for the wrong reason (a typo, a missing include).
 include("${CMAKE_CURRENT_LIST_DIR}/ScriptHelpers.cmake")
 sabpi_require_vars(COMPILER SOURCE FLAGS)
 
-file(STRINGS "${SOURCE}" _first LIMIT_COUNT 1)
+file(STRINGS "${SOURCE}" _lines LIMIT_COUNT 2)
+list(GET _lines 0 _first)
+if(_first MATCHES "SPDX-License-Identifier" AND _lines MATCHES ";")
+  list(GET _lines 1 _first)  # the licence line comes first
+endif()
 if(NOT _first MATCHES "^[ \t]*//[ \t]*expect-error:[ \t]*(.*[^ \t\r])[ \t\r]*$")
-  message(FATAL_ERROR "${SOURCE}: the first line must read `// expect-error: <regex>`")
+  message(FATAL_ERROR "${SOURCE}: the first line after the SPDX line must read `// expect-error: <regex>`")
 endif()
 set(_regex "${CMAKE_MATCH_1}")
 

@@ -15,10 +15,14 @@ endif()
 # Runnable artefacts (the CLI, benchmarks, examples) land in <build>/bin.
 set(SABPI_BIN_DIR "${PROJECT_BINARY_DIR}/bin")
 
-# sabpi_first_line_marker(<file> <key> <out-var>): if the first line of <file> reads
-# `// <key>: <value>`, sets <out-var> to <value>, else to the empty string.
+# sabpi_first_line_marker(<file> <key> <out-var>): if the first line of <file> after its SPDX
+# licence line reads `// <key>: <value>`, sets <out-var> to <value>, else to the empty string.
 function(sabpi_first_line_marker file key out_var)
-  file(STRINGS "${file}" _first LIMIT_COUNT 1)
+  file(STRINGS "${file}" _lines LIMIT_COUNT 2)
+  list(GET _lines 0 _first)
+  if(_first MATCHES "SPDX-License-Identifier" AND _lines MATCHES ";")
+    list(GET _lines 1 _first)
+  endif()
   set(_value "")
   if(_first MATCHES "^[ \t]*//[ \t]*${key}:[ \t]*(.*[^ \t\r])[ \t\r]*$")
     set(_value "${CMAKE_MATCH_1}")

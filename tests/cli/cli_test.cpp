@@ -297,8 +297,7 @@ TEST_SUITE("cli") {
               .empty());
     const Run plan = run("plan --help");
     CHECK(plan.out.find("--prior TEXT:{paper,paper-b}=paper") != std::string::npos);
-    CHECK(plan.out.find("--env TEXT:{door-key,fork,rock-sample,fire-detection} REQUIRED") !=
-          std::string::npos);
+    CHECK(plan.out.find("the benchmark to solve (required unless --problem)") != std::string::npos);
     CHECK(plan.out.find("--k UINT:INT>=1=1000") != std::string::npos);  // 0 is invalid
   }
 

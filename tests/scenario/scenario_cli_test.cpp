@@ -72,12 +72,12 @@ TEST_SUITE("scenario") {
 
   TEST_CASE("cli_simulate_saved_policy") {
     if (!sabpi::test::have_cli()) return;
-    // Door-Key with perfect sensors: the 40-iteration policy of seed 3 has value 1, so every
-    // execution succeeds (success rate 1, standard error 0).
+    // Door-Key with perfect sensors: seed 3 reaches value 1 within 400 iterations (the solve
+    // stops there), so every execution succeeds (success rate 1, standard error 0).
     const auto policy = sabpi::test::scratch("door-key.json");
     const auto csv = sabpi::test::scratch("door-key.csv");
     const auto planned =
-        plan_json("--problem " + example("door-key") + " --seed 3 --iterations 40 --policy-json " +
+        plan_json("--problem " + example("door-key") + " --seed 3 --iterations 400 --policy-json " +
                   sabpi::test::shell_quote(policy.string()));
     REQUIRE(planned["value"].get<double>() == 1.0);
     const auto r = sabpi::test::run("simulate --problem " + example("door-key") + " --policy " +
@@ -128,7 +128,9 @@ TEST_SUITE("scenario") {
       std::vector<std::string> f;
       std::stringstream cells(line);
       for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
-      REQUIRE(f.size() == 11);  // env,algorithm,trial,seed,prior_seed,time_limit,value,...
+      // env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,
+      // seconds,iteration_limit,base_seed,version
+      REQUIRE(f.size() == 14);
       const auto plan =
           plan_json("--problem " + example(f[0]) + " --seed " + f[3] + " --iterations 6");
       CHECK(plan["value"].get<double>() == std::stod(f[6]));

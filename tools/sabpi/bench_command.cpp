@@ -476,7 +476,8 @@ SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
   auto* envs_option = cmd->add_option("--envs", opt->envs, env_help)->capture_default_str();
   cmd->add_option("--problems", opt->problems,
                   "problem files (docs/problem-files.md) instead of --envs; a file's runs are "
-                  "named by its 'name' and keep its prior in every trial")
+                  "named by its 'name' and keep its prior in every trial (default: none, "
+                  "the --envs grid)")
       ->excludes(envs_option);
   cmd->add_option("--algorithms", opt->algorithms, alg_help)->capture_default_str();
   cmd->add_option("--trials", opt->trials,

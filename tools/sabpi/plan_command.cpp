@@ -170,8 +170,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
   };
   if (policy_file) {
     std::ostringstream doc;
-    sabpi::write_policy_json(doc, policy, solver->problem().model, 0,
-                             {opt.env, opt.problem_hash});
+    sabpi::write_policy_json(doc, policy, solver->problem().model, 0, {opt.env, opt.problem_hash});
     write(policy_file, doc.str());
   }
   if (svg_file || svg_tree_file) {
@@ -284,7 +283,7 @@ int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
 }  // namespace
 
 SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
-  std::string env_help = "the benchmark to solve:";
+  std::string env_help = "the benchmark to solve (required unless --problem):";
   for (const sabpi::cli::NamedEntry& e : sabpi::cli::environments())
     env_help += "\n  " + std::string(e.name) + ": " + std::string(e.summary);
   auto* cmd = parent.add_subcommand(
@@ -309,7 +308,7 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                          ->check(CLI::IsMember(sabpi::cli::environment_names()));
   cmd->add_option("--problem", opt->problem,
                   "solve the problem this file describes instead of a built-in one "
-                  "(docs/problem-files.md)")
+                  "(docs/problem-files.md); required unless --env")
       ->excludes(env_option);
   cmd->add_option("--acceptance", opt->acceptance,
                   "absorbing: accepting automaton states absorb (the paper's reading, the "
