@@ -188,7 +188,10 @@ int main(int argc, char** argv) {
     if (wants("door-key"))
       measure(
           "door-key", [](std::uint64_t) { return sabpi::door_key(); },
-          [](const auto&) { return Target{1.0, true}; }, s);
+          [](const auto&) {
+            return Target{1.0, true};
+          },
+          s);
     if (wants("fork"))
       measure(
           "fork",
@@ -228,7 +231,10 @@ int main(int argc, char** argv) {
       const double optimum = sabpi::gaps_optimum(p);
       measure(
           name, [=](std::uint64_t) { return sabpi::gaps(p); },
-          [=](const auto&) { return Target{optimum, true}; }, s);
+          [=](const auto&) {
+            return Target{optimum, true};
+          },
+          s);
     };
     gaps("gaps", {});
     gaps("gaps-noisy", {.accuracy = 0.7});

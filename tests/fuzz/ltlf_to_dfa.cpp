@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     trace.push_back(letter);
     q = dfa->next(q, letter);
     check(dfa->next_uncached(q, letter) == dfa->next(q, letter));
-    check(dfa->is_accepting(q) == sabpi_test::holds(f, trace, 0, atoms));
+    check(dfa->is_accepting(q) == sabpi_test::holds_everywhere(f, trace, atoms)[0]);
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 // finite trace (De Giacomo and Vardi 2013, Sec. 2), a second oracle independent of both the
 // translator and MONA.
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -100,6 +101,75 @@ inline bool holds(const sabpi::ltlf::Formula& f, const std::vector<std::uint32_t
       return true;
   }
   return false;
+}
+
+/// `holds(f, trace, i, atoms)` for every i at once, by one pass per subformula from the last
+/// position back: O(|f| |trace|) instead of the recursion's exponential cost in the nesting
+/// depth (what a fuzzer needs for its deeply nested inputs). Entry i is trace[i..] |= f.
+inline std::vector<bool> holds_everywhere(const sabpi::ltlf::Formula& f,
+                                          const std::vector<std::uint32_t>& trace,
+                                          const std::vector<std::string>& atoms) {
+  using sabpi::ltlf::Op;
+  const std::size_t n = trace.size();
+  std::vector<bool> out(n, false);
+  if (n == 0) return out;
+  const auto& o = f.operands();
+  std::vector<std::vector<bool>> sub;
+  for (const auto& g : o) sub.push_back(holds_everywhere(g, trace, atoms));
+  const std::size_t last = n - 1;
+  for (std::size_t k = n; k-- > 0;) {
+    bool v = false;
+    switch (f.op()) {
+      case Op::constant_true:
+        v = true;
+        break;
+      case Op::constant_false:
+        v = false;
+        break;
+      case Op::atom:
+        for (std::size_t a = 0; a < atoms.size(); ++a)
+          if (atoms[a] == f.name()) v = ((trace[k] >> a) & 1u) != 0;
+        break;
+      case Op::negation:
+        v = !sub[0][k];
+        break;
+      case Op::conjunction:
+        v = std::all_of(sub.begin(), sub.end(), [k](const auto& s) { return bool(s[k]); });
+        break;
+      case Op::disjunction:
+        v = std::any_of(sub.begin(), sub.end(), [k](const auto& s) { return bool(s[k]); });
+        break;
+      case Op::implication:
+        v = !sub[0][k] || sub[1][k];
+        break;
+      case Op::equivalence:
+        v = sub[0][k] == sub[1][k];
+        break;
+      case Op::strong_next:
+        v = k < last && sub[0][k + 1];
+        break;
+      case Op::weak_next:
+        v = k == last || sub[0][k + 1];
+        break;
+      case Op::eventually:
+        v = sub[0][k] || (k < last && out[k + 1]);
+        break;
+      case Op::always:
+        v = sub[0][k] && (k == last || out[k + 1]);
+        break;
+      case Op::until:
+        v = sub[1][k] || (sub[0][k] && k < last && out[k + 1]);
+        break;
+      case Op::weak_until:
+        v = sub[1][k] || (sub[0][k] && (k == last || out[k + 1]));
+        break;
+      case Op::release:
+        v = sub[1][k] && (sub[0][k] || k == last || out[k + 1]);
+        break;
+    }
+    out[k] = v;
+  }
+  return out;
 }
 
 }  // namespace sabpi_test

@@ -47,8 +47,7 @@ TEST_SUITE("solver") {
     CHECK(sabpi::gaps_optimum({.accuracy = 0.8, .sensor = sabpi::GapsSensor::per_gap}) ==
           doctest::Approx(0.752));
     // Useless sensor: the blind value.
-    CHECK(sabpi::gaps_optimum({.open_prior = {0.6, 0.4}, .accuracy = 0.5}) ==
-          doctest::Approx(0.6));
+    CHECK(sabpi::gaps_optimum({.open_prior = {0.6, 0.4}, .accuracy = 0.5}) == doctest::Approx(0.6));
     CHECK_THROWS_AS(sabpi::gaps_optimum({.open_prior = {1.0}}), sabpi::ValidationError);
   }
 

@@ -195,10 +195,12 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
                   "(docs/ltlf.md)")
       ->check(CLI::IsMember({"automatic", "progression", "compositional"}))
       ->capture_default_str();
-  auto* file = cmd->add_option("--file", opt->file,
-                               "read the formula from this file ('-': standard input), of any "
-                               "length; blanks and line breaks are spaces; required unless a formula is given");
-  auto* text = cmd->add_option("formula", opt->formula, "the LTLf formula (quote it); required unless --file is given");
+  auto* file = cmd->add_option(
+      "--file", opt->file,
+      "read the formula from this file ('-': standard input), of any "
+      "length; blanks and line breaks are spaces; required unless a formula is given");
+  auto* text = cmd->add_option("formula", opt->formula,
+                               "the LTLf formula (quote it); required unless --file is given");
   file->excludes(text);
   text->excludes(file);
   cmd->footer(

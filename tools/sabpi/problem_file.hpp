@@ -389,7 +389,8 @@ void check_ordered(const Reader& r, const YAML::Node& robot, std::string_view up
     if (!(lo[i] <= hi[i])) {
       const YAML::Node n = Reader::get(robot, upper_key);
       r.fail(n.IsDefined() ? n : robot, key_path("robot", upper_key),
-             "entry " + std::to_string(i) + " is below the lower bound " + sabpi::detail::to_text(lo[i]));
+             "entry " + std::to_string(i) + " is below the lower bound " +
+                 sabpi::detail::to_text(lo[i]));
     }
 }
 

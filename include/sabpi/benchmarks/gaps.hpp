@@ -83,8 +83,9 @@ inline std::vector<ObservationModel> gaps_sensor_models(const GapsParams& p) {
     out.push_back(std::move(m));
   } else {
     for (std::size_t i = 0; i < n; ++i) {
-      ObservationModel m{{"gap" + std::to_string(i) + "_blocked", "gap" + std::to_string(i) + "_open"},
-                         std::vector<double>(2 * n)};
+      ObservationModel m{
+          {"gap" + std::to_string(i) + "_blocked", "gap" + std::to_string(i) + "_open"},
+          std::vector<double>(2 * n)};
       for (std::size_t e = 0; e < n; ++e) {
         m.z[1 * n + e] = e == i ? p.accuracy : 1 - p.accuracy;
         m.z[0 * n + e] = e == i ? 1 - p.accuracy : p.accuracy;

@@ -140,8 +140,8 @@ concept Expander = Dynamics<D> && std::constructible_from<E, const D&> &&
 /// probability of being picked (the convergence argument of docs/semantics.md rests on it).
 /// Satisfied by: `RrtExpander<D>`.
 template <class E, class D>
-concept BranchAwareExpander =
-    Dynamics<D> && requires(E& e, const E& ce, const typename D::State& x, std::uint32_t id) {
+concept BranchAwareExpander = Dynamics<D> &&
+    requires(E& e, const E& ce, const typename D::State& x, std::uint32_t id) {
   e.add(id, x, id, id);
   e.activate_branch(id);
   { ce.branch_active(id) } -> std::convertible_to<bool>;

@@ -126,8 +126,8 @@ class RrtExpander {
   void add(std::uint32_t id, const State& x, std::uint32_t mode, std::uint32_t branch) {
     add(id, x, mode);
     const std::uint32_t s = mode_slot(mode);
-    const auto [it, fresh] = tree_of_.try_emplace(tree_key(s, branch),
-                                                   static_cast<std::uint32_t>(trees_.size()));
+    const auto [it, fresh] =
+        tree_of_.try_emplace(tree_key(s, branch), static_cast<std::uint32_t>(trees_.size()));
     if (fresh) {
       trees_.push_back({Index(metric_, index_params_), s});
       Branch& b = branch_slot(branch);
@@ -154,10 +154,10 @@ class RrtExpander {
 
   /// Bytes held by the indices and their maps.
   std::size_t memory_bytes() const {
-    std::size_t bytes = modes_.capacity() * sizeof(Mode) + trees_.capacity() * sizeof(Tree) +
-                        (active_modes_.capacity() + active_trees_.capacity() +
-                         active_branches_.capacity()) *
-                            sizeof(std::uint32_t);
+    std::size_t bytes =
+        modes_.capacity() * sizeof(Mode) + trees_.capacity() * sizeof(Tree) +
+        (active_modes_.capacity() + active_trees_.capacity() + active_branches_.capacity()) *
+            sizeof(std::uint32_t);
     for (const Mode& m : modes_) bytes += m.index.memory_bytes();
     for (const Tree& t : trees_) bytes += t.index.memory_bytes();
     for (const auto& [id, b] : branches_) bytes += b.trees.capacity() * sizeof(std::uint32_t);

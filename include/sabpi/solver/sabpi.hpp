@@ -432,8 +432,7 @@ class BeliefTreePlanner {
       return;
     }
     if constexpr (Selection::bandit) {
-      if (params_.replay > 0 && rng_.uniform01() < params_.replay && replay(n, local))
-        return;
+      if (params_.replay > 0 && rng_.uniform01() < params_.replay && replay(n, local)) return;
     }
     const Control u = sampler_.sample_control(rng_);
     const double t = sampler_.sample_duration(rng_, params_.t_prop);
