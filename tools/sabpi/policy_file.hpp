@@ -124,7 +124,7 @@ PolicyFile<State, Control> parse_policy(const std::string& text, const std::stri
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // a syntax error, or a number out of double's range
     throw PolicyFileError(path + ": not valid JSON: " + e.what());
   }
   PolicyFile<State, Control> out;
