@@ -19,6 +19,14 @@ namespace {
 
 using GapsSolver = sabpi::SaBPI<sabpi::GapsDynamics, sabpi::GapsModel<sabpi::ExplicitDfa>>;
 
+// The AddressSanitizer build (quality.sanitizers) checks memory safety on the first seeds only:
+// it runs about ten times slower, and the convergence claim is the Release build's to check.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int seeds_checked = 2;
+#else
+constexpr int seeds_checked = 20;
+#endif
+
 /// Solves `params` with seeds 1..seeds; every seed must reach the optimum within `iterations`.
 void every_seed_reaches(const sabpi::GapsParams& params, double optimum, int seeds,
                         std::uint64_t iterations) {
@@ -52,19 +60,20 @@ TEST_SUITE("solver") {
   }
 
   TEST_CASE("Gaps, perfect sensor: every seed of 20 reaches 1 (blind: 0.5)") {
-    every_seed_reaches({}, 1.0, 20, 300);
+    every_seed_reaches({}, 1.0, seeds_checked, 300);
   }
 
   TEST_CASE("Gaps, noisy sensor: every seed of 20 reaches the optimum 0.7 (blind: 0.5)") {
-    every_seed_reaches({.accuracy = 0.7}, 0.7, 20, 600);
+    every_seed_reaches({.accuracy = 0.7}, 0.7, seeds_checked, 600);
   }
 
   TEST_CASE("Gaps, three sensors entered on one step: every seed of 20 reaches 1") {
-    every_seed_reaches({.sensor = sabpi::GapsSensor::per_gap}, 1.0, 20, 300);
+    every_seed_reaches({.sensor = sabpi::GapsSensor::per_gap}, 1.0, seeds_checked, 300);
   }
 
   TEST_CASE("Gaps, three noisy sensors entered on one step: every seed of 20 reaches 0.752") {
-    every_seed_reaches({.accuracy = 0.8, .sensor = sabpi::GapsSensor::per_gap}, 0.752, 20, 800);
+    every_seed_reaches({.accuracy = 0.8, .sensor = sabpi::GapsSensor::per_gap}, 0.752,
+                       seeds_checked, 800);
   }
 
   TEST_CASE("Gaps: the converged policy's value is what executing it gives") {
