@@ -8,6 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "sabpi/concepts/concepts.hpp"
 #include "sabpi/random/rng.hpp"
 #include "sabpi/spatial/spatial_index.hpp"
@@ -27,6 +29,33 @@ struct DynamicsMetric {
     return dynamics->box_distance_bound(q, lo, hi);
   }
 };
+
+/// A state rounded to single precision, as the planner's spatial indices store it: half the
+/// bytes of the node's own copy, which stays exact. A search then runs on rounded points, so
+/// the node it returns is the nearest only to within rounding; which node an Explore step
+/// grows never affects the exactness of a value.
+template <Dynamics D>
+using CompactState = Eigen::Matrix<float, D::State::SizeAtCompileTime, 1>;
+
+/// `DynamicsMetric` on `CompactState`s: both widened to double, then the dynamics' own metric.
+template <Dynamics D>
+struct CompactDynamicsMetric {
+  using Compact = CompactState<D>;
+  const D* dynamics = nullptr;
+
+  double distance(const Compact& a, const Compact& b) const {
+    return dynamics->distance(a.template cast<double>(), b.template cast<double>());
+  }
+  double box_distance_bound(const Compact& q, const Compact& lo, const Compact& hi) const
+      requires IndexableDynamics<D> {
+    return dynamics->box_distance_bound(q.template cast<double>(), lo.template cast<double>(),
+                                        hi.template cast<double>());
+  }
+};
+
+/// A spatial index of tree nodes under the dynamics' metric, on `CompactState`s.
+template <Dynamics D>
+using CompactIndex = SpatialIndex<CompactState<D>, CompactDynamicsMetric<D>>;
 
 /// \brief One RRT per discrete mode of the hybrid belief space and one per branch of the
 /// policy tree, grown where the selected policy subtree reaches.
@@ -57,7 +86,7 @@ template <Dynamics D>
 class RrtExpander {
  public:
   using State = typename D::State;
-  using Index = SpatialIndex<State, DynamicsMetric<D>>;
+  using Index = CompactIndex<D>;
 
   /// One branch pick in this many takes a uniformly random node of the branch tree instead of
   /// the nearest one: every node of an active tree then keeps a positive probability of being
@@ -117,7 +146,7 @@ class RrtExpander {
   /// without policy selection, which never activate one).
   void add(std::uint32_t id, const State& x, std::uint32_t mode) {
     const std::uint32_t s = mode_slot(mode);
-    modes_[s].index.insert(x, id);
+    modes_[s].index.insert(compact(x), id);
     if (modes_[s].active) ++size_;
   }
 
@@ -137,7 +166,7 @@ class RrtExpander {
         activate_slot(s);
       }
     }
-    trees_[it->second].index.insert(x, id);
+    trees_[it->second].index.insert(compact(x), id);
   }
 
   /// Part of the `Expander` contract; the branch trees make it unnecessary here.
@@ -172,14 +201,14 @@ class RrtExpander {
     if (last_local_) {
       const Tree& t = trees_[active_trees_[pick(rng, active_trees_.size())]];
       if (rng.below(uniform_pick_period) == 0) return t.index.id_at(rng.below(t.index.size()));
-      return t.index.nearest(sampler.sample_state(rng));
+      return t.index.nearest(compact(sampler.sample_state(rng)));
     }
     // Uniform over the active modes that hold a node.
     std::uint32_t s;
     do {
       s = active_modes_[pick(rng, active_modes_.size())];
     } while (modes_[s].index.empty());
-    return modes_[s].index.nearest(sampler.sample_state(rng));
+    return modes_[s].index.nearest(compact(sampler.sample_state(rng)));
   }
 
  private:
@@ -196,6 +225,7 @@ class RrtExpander {
     bool active = false;
   };
 
+  static CompactState<D> compact(const State& x) { return x.template cast<float>(); }
   static std::size_t pick(Rng& rng, std::size_t n) { return n > 1 ? rng.below(n) : 0; }
   static std::uint64_t tree_key(std::uint32_t mode_slot, std::uint32_t branch) {
     return (std::uint64_t{mode_slot} << 32) | branch;
@@ -216,7 +246,7 @@ class RrtExpander {
     size_ += modes_[s].index.size();
   }
 
-  DynamicsMetric<D> metric_;
+  CompactDynamicsMetric<D> metric_;
   SpatialIndexParams index_params_;
   std::vector<Mode> modes_;
   std::unordered_map<std::uint32_t, std::uint32_t> slot_of_mode_;

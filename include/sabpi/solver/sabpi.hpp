@@ -515,7 +515,7 @@ class BeliefTreePlanner {
         ++stats_.witnesses;
         const std::uint32_t m = mode_of(n);
         while (witnesses_.size() <= m) witnesses_.emplace_back(WitnessIndex(metric_));
-        witnesses_[m].insert(node.data.x, n);
+        witnesses_[m].insert(compact(node.data.x), n);
       }
       if (node.parent == no_id) return;
       n = tree_.action(node.parent).parent;
@@ -526,41 +526,55 @@ class BeliefTreePlanner {
   NodeId better_witness(NodeId n) {
     const std::uint32_t m = mode_of(n);
     if (m >= witnesses_.size() || witnesses_[m].empty()) return no_id;
-    const NodeId z = witnesses_[m].nearest(tree_.node(n).data.x);
+    const NodeId z = witnesses_[m].nearest(compact(tree_.node(n).data.x));
     return tree_.node(z).value.value > tree_.node(n).value.value + 1e-12 ? z : no_id;
   }
 
-  /// Replays from n the controls along the best actions of a better witness of n's mode, one
-  /// action per step, as long as each step lands in the mode the witness's step reached (else
-  /// the nearest better witness of the new mode takes over), up to `max_replay_steps`; stops at
-  /// an observation (its outcomes are branches, each replayed on its own later) and where no
-  /// better witness is left. Sound as any Explore step: each replayed action is propagated
-  /// and valued exactly. Returns false when n's mode has no better witness.
+  /// Replays from n the policy of a better witness z of n's mode: z's best action is applied
+  /// from n, and each outcome of the new action then follows the outcome of z's action that
+  /// reached the same mode (if that one holds more; else the nearest better witness of the
+  /// outcome's own mode takes over), depth first, for up to `max_replay_steps` actions in all.
+  /// A whole sub-policy (its observations and every branch below them) is thus carried over
+  /// to another path into the same discrete state in one Explore step, which is what a cheaper
+  /// path needs before it can win: its branches must be solved too, not just its first leg.
+  /// Sound as any Explore step: each replayed action is propagated and valued exactly.
+  /// Returns false when n's mode has no better witness.
   bool replay(NodeId n, bool local) {
-    NodeId z = better_witness(n);
+    const NodeId z = better_witness(n);
     if (z == no_id) return false;
     ++stats_.replays;
-    for (std::uint32_t i = 0; i < max_replay_steps && tree_.num_nodes() < node_cap_; ++i) {
-      const ActionId best = tree_.node(z).best;
-      if (best == no_id) return true;
-      const Control u = tree_.action(best).data.u;
-      const std::uint32_t steps = tree_.action(best).data.steps;
-      const ActionId a = extend(n, u, steps, local);
-      if (a == no_id) return true;
+    replay_stack_.clear();
+    replay_stack_.push_back({n, z});
+    std::uint32_t budget = max_replay_steps;
+    while (!replay_stack_.empty() && budget > 0 && tree_.num_nodes() < node_cap_) {
+      const auto [m, w] = replay_stack_.back();
+      replay_stack_.pop_back();
+      const ActionId best = tree_.node(w).best;
+      if (best == no_id) continue;
+      --budget;
+      const ActionId a = extend(m, tree_.action(best).data.u, tree_.action(best).data.steps, local);
+      if (a == no_id) continue;
       const auto [c0, c1] = tree_.children(a);
       const auto [w0, w1] = tree_.children(best);
-      if (c1 - c0 != 1 || w1 - w0 != 1 || !expandable(c0)) return true;
-      n = c0;
-      z = mode_of(c0) == mode_of(w0) && tree_.node(w0).value.value > tree_.node(c0).value.value
-              ? w0
-              : better_witness(c0);
-      if (z == no_id) return true;
+      for (NodeId c = c1; c-- > c0;) {  // pushed last to first: the first outcome goes first
+        if (!expandable(c)) continue;
+        const std::uint32_t mc = mode_of(c);
+        NodeId next = no_id;
+        for (NodeId v = w0; v < w1 && next == no_id; ++v)
+          if (mode_of(v) == mc && tree_.node(v).value.value > tree_.node(c).value.value + 1e-12)
+            next = v;
+        if (next == no_id) next = better_witness(c);
+        if (next != no_id) replay_stack_.push_back({c, next});
+      }
     }
     return true;
   }
 
-  /// The longest replay of one Explore step, in actions.
-  static constexpr std::uint32_t max_replay_steps = 64;
+  static CompactState<D> compact(const State& x) { return x.template cast<float>(); }
+
+  /// The longest replay of one Explore step, in actions (over all its branches).
+  static constexpr std::uint32_t max_replay_steps = 256;
+  std::vector<std::pair<NodeId, NodeId>> replay_stack_;  ///< (node to grow, witness to follow)
 
   Problem<D, M> problem_;
   SolverParams params_;
@@ -575,8 +589,8 @@ class BeliefTreePlanner {
   /// itself included, that is one outcome of several, or the root.
   std::vector<NodeId> branch_of_;
   std::vector<ObservationOutcome> outcomes_;
-  using WitnessIndex = SpatialIndex<State, DynamicsMetric<D>>;
-  DynamicsMetric<D> metric_{&problem_.dynamics};
+  using WitnessIndex = CompactIndex<D>;
+  CompactDynamicsMetric<D> metric_{&problem_.dynamics};
   std::vector<WitnessIndex> witnesses_;  ///< per mode: its witnesses (`record_witnesses`)
   std::vector<bool> witness_;            ///< per node: filed as a witness
   struct ModeKey {
