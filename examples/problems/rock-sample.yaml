@@ -10,6 +10,7 @@ robot:
   speed_max: 1
   control_lower: [-1, -1]
   control_upper: [1, 1]
+  fuel_weight: 10          # prefer nodes that spent less fuel (sampled at a full tank)
 workspace: {lower: [0, 0], upper: [10, 10]}
 hidden:
   booleans:
@@ -42,6 +43,6 @@ observations:
 task: G fuel & (!sample U (sample & good))
 start: [1, 1, 0.7853981633974483, 0, 0.5]     # (x, y, heading pi/4, speed, fuel)
 sample:
-  lower: [0, 0, -3.141592653589793, -1, 0]
+  lower: [0, 0, -3.141592653589793, -1, 0.5]
   upper: [10, 10, 3.141592653589793, 1, 0.5]
 acceptance: absorbing

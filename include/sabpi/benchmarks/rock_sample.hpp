@@ -57,6 +57,14 @@ struct RockSampleParams {
   double max_acceleration = 1.0;
   double max_turn_rate = 1.0;
   double max_speed = 1.0;
+  /// How much the Explore step prefers nodes that spent less fuel: the metric's weight of the
+  /// fuel difference (`FuelCarParams::fuel_weight`, metres per tank), with every sampled state
+  /// at a full `initial_fuel`. The node nearest a sample is then the one that is near it and
+  /// got there cheaply: 0.1 tank spent weighs as 1 m of distance at the default 10. The task
+  /// needs fuel-efficient paths (the optimal policy's longest branch uses about 0.41 of the
+  /// 0.5 tank), and the nearest node alone prefers none (docs/semantics.md, "Resources").
+  /// 0 ignores fuel (then sampled over [0, initial_fuel], as it no longer matters).
+  double fuel_weight = 10.0;
 };
 
 using RockSampleDynamics = Integrated<FuelCar, Rk4>;
@@ -71,7 +79,8 @@ inline Region rock_sample_fuel_region() {
 
 /// \brief Builds Rock-Sample for any automaton of `rock_sample_task` over {fuel, sample, good}.
 ///
-/// A `FuelCar` (x, y, θ, v, fuel), RK4, FuelCar's default burn rates, starts at (1, 1) facing
+/// A `FuelCar` (x, y, θ, v, fuel), RK4, FuelCar's default burn rates, metric weight
+/// `fuel_weight` on fuel (sampled at `initial_fuel` when positive), starts at (1, 1) facing
 /// (1, 1) (θ = π/4) at rest with `initial_fuel`, in the obstacle-free workspace [0, 10]^2.
 /// Hidden state: one boolean per rock, bit i = rock i good (|E| = 2^n). Rock i's sample
 /// region, a disc of `sample_radius` around `params.rocks[i]`, is labelled
@@ -100,6 +109,8 @@ Problem<RockSampleDynamics, RockSampleModel<A>> rock_sample(A automaton,
                   params.max_acceleration, "must be > 0");
   detail::require(params.max_turn_rate > 0, "rock_sample.max_turn_rate", params.max_turn_rate,
                   "must be > 0");
+  detail::require(std::isfinite(params.fuel_weight) && params.fuel_weight >= 0,
+                  "rock_sample.fuel_weight", params.fuel_weight, "must be finite and >= 0");
   std::vector<std::string> variables;
   for (std::size_t i = 0; i < rocks; ++i) variables.push_back("good" + std::to_string(i));
   Environment env = Environment::independent_booleans(variables, params.good_prior);
@@ -123,10 +134,12 @@ Problem<RockSampleDynamics, RockSampleModel<A>> rock_sample(A automaton,
   robot.car.speed_max = params.max_speed;
   robot.car.control_lower = Eigen::Vector2d(-params.max_acceleration, -params.max_turn_rate);
   robot.car.control_upper = Eigen::Vector2d(params.max_acceleration, params.max_turn_rate);
+  robot.fuel_weight = params.fuel_weight;
   const double pi = std::numbers::pi;
   FuelCar::State start, lower, upper;
   start << 1, 1, pi / 4, 0, params.initial_fuel;
-  lower << 0, 0, -pi, -params.max_speed, 0;
+  // Sampled fuel: the full tank, so that a weighted metric prefers the node that spent least.
+  lower << 0, 0, -pi, -params.max_speed, params.fuel_weight > 0 ? params.initial_fuel : 0.0;
   upper << 10, 10, pi, params.max_speed, params.initial_fuel;
   return {"rock-sample", RockSampleDynamics(FuelCar(robot)), std::move(model), start, lower, upper};
 }
