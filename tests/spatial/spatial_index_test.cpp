@@ -122,6 +122,19 @@ TEST_SUITE("spatial") {
       CHECK(c.queries > 2000);
       CHECK(c.mismatches == 0);
     }
+    SUBCASE("4-D, merges capped at 64 points: many trees, the same answers") {
+      SpatialIndex<Vec4, EuclideanMetric<Vec4>> index({}, {.buffer_size = 8, .max_merge = 64});
+      BruteForceIndex<Vec4, EuclideanMetric<Vec4>> brute;
+      const auto c = run_session(
+          index, brute, rng, [&] { return rng.cube<Vec4>(); }, sizes);
+      CHECK(c.queries > 2000);
+      CHECK(c.mismatches == 0);
+      // 5000 points inserted one by one, in trees of at most 64 (uncapped: about 8 trees).
+      index.clear();
+      for (std::uint32_t i = 0; i < 5000; ++i) index.insert(rng.cube<Vec4>(), i);
+      CHECK(index.size() == 5000);
+      CHECK(index.num_trees() >= 5000 / 64);
+    }
     SUBCASE("12-D weighted, half the coordinates ignored") {
       Vec12 w;
       w << 1, 1, 1, 0, 0, 0, 0.5, 0.5, 0.5, 0, 0, 0;

@@ -38,6 +38,12 @@ struct SpatialIndexParams {
   /// and Mount's approximate search), which visits far fewer leaves for queries away from the
   /// points. 0 (the default) is the exact search, with the smallest-id tie rule.
   double approximation = 0.0;
+  /// No merge builds a tree of more than this many points (unless the forest is full): a
+  /// merge is one O(n log n) rebuild inside one `insert`, and at 10^6 points it blocked for a
+  /// quarter of a second, past any time limit. Trees that reach the cap are left as they
+  /// are; the index then holds about n / max_merge of them (a query pays a box bound per
+  /// tree). At least `buffer_size`.
+  std::size_t max_merge = std::size_t{1} << 17;
 };
 
 /// \brief Nearest-neighbour index over points `P` under `Metric`, with inserts: exact, or
@@ -47,7 +53,7 @@ struct SpatialIndexParams {
 /// sizes plus a small buffer of the newest points (the logarithmic method): an insert appends
 /// to the buffer; a full buffer is merged with the trailing trees that are not much larger than
 /// the points gathered so far and rebuilt as one tree, so that each point is rebuilt O(log n)
-/// times. A tree node splits at about the median of its widest axis, where the width is
+/// times; no merge builds more than `max_merge` points, so no insert blocks for long. A tree node splits at about the median of its widest axis, where the width is
 /// measured by the metric itself (so ignored coordinates are never split and weights count);
 /// every node keeps the tight box of its points, and a query visits the boxes nearest first,
 /// pruning a box whose `box_distance_bound` exceeds the best distance found.
@@ -74,7 +80,7 @@ class SpatialIndex {
   /// An empty index over `metric`.
   explicit SpatialIndex(Metric metric = Metric{}, Params params = {})
       : metric_(std::move(metric)), params_(params), prune_factor_(1.0 + params.approximation) {
-    assert(params_.leaf_size >= 1 && params_.buffer_size >= 1);
+    assert(params_.leaf_size >= 1 && params_.buffer_size >= 1 && params_.max_merge >= params_.buffer_size);
     assert(params_.approximation >= 0.0 && prune_factor_ < std::numeric_limits<double>::infinity());
     // Nothing reserved: a planner keeps two indices per discrete mode, most of them small.
   }
@@ -256,10 +262,12 @@ class SpatialIndex {
   void flush_buffer() {
     std::size_t gathered = buffer_.size();
     std::uint32_t first = num_trees_;
-    while (first > 0 &&
-           (trees_[first - 1].entries.size() <= merge_ratio * gathered || first >= max_trees)) {
+    while (first > 0) {
+      const std::size_t next = trees_[first - 1].entries.size();
+      const bool forced = first >= max_trees;  // no slot left: merge whatever the size
+      if (!forced && (next > merge_ratio * gathered || gathered + next > params_.max_merge)) break;
       --first;
-      gathered += trees_[first].entries.size();
+      gathered += next;
     }
     Tree& target = slot(first);
     if (first == num_trees_) target.entries.clear();
@@ -472,7 +480,8 @@ class SpatialIndex {
   double prune_factor_;  ///< 1 + approximation
   /// The newest points (fewer than `buffer_size` with a tree; all of them without).
   std::vector<Entry> buffer_;
-  /// Tree slots; the first `num_trees_` are live, in strictly decreasing size.
+  /// Tree slots; the first `num_trees_` are live, in decreasing size (strictly, below the
+  /// trees that reached `max_merge`).
   std::vector<Tree> trees_;
   std::uint32_t num_trees_ = 0;
   std::size_t size_ = 0;
