@@ -41,7 +41,7 @@ mkdir -p "$out"
 bin=build/bin
 
 if [[ $build -eq 1 && $summarize_only -eq 0 ]]; then
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSABPI_BENCH_SYNTAX_ONLY=OFF >/dev/null
   targets=(bench_solver_overhead bench_solver_memory bench_solver_growth bench_solver_quality)
   [[ -f bench/bench_vs_ompl.cpp ]] && targets+=(bench_vs_ompl)
   cmake --build build --parallel 2 --target "${targets[@]}"
