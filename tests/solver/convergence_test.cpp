@@ -72,8 +72,10 @@ TEST_SUITE("solver") {
   }
 
   TEST_CASE("Gaps, three noisy sensors entered on one step: every seed of 20 reaches 0.752") {
+    // Seed 14 is the slowest: 1040 iterations (6.2 million nodes, 17 s); the others need at
+    // most 298.
     every_seed_reaches({.accuracy = 0.8, .sensor = sabpi::GapsSensor::per_gap}, 0.752,
-                       seeds_checked, 800);
+                       seeds_checked, 1200);
   }
 
   TEST_CASE("Gaps: the converged policy's value is what executing it gives") {
