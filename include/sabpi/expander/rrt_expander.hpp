@@ -46,8 +46,8 @@ struct CompactDynamicsMetric {
   double distance(const Compact& a, const Compact& b) const {
     return dynamics->distance(a.template cast<double>(), b.template cast<double>());
   }
-  double box_distance_bound(const Compact& q, const Compact& lo, const Compact& hi) const
-      requires IndexableDynamics<D> {
+  double box_distance_bound(const Compact& q, const Compact& lo,
+                            const Compact& hi) const requires IndexableDynamics<D> {
     return dynamics->box_distance_bound(q.template cast<double>(), lo.template cast<double>(),
                                         hi.template cast<double>());
   }

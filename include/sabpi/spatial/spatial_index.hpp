@@ -53,12 +53,12 @@ struct SpatialIndexParams {
 /// sizes plus a small buffer of the newest points (the logarithmic method): an insert appends
 /// to the buffer; a full buffer is merged with the trailing trees that are not much larger than
 /// the points gathered so far and rebuilt as one tree, so that each point is rebuilt O(log n)
-/// times; no merge builds more than `max_merge` points, so no insert blocks for long. A tree node splits at about the median of its widest axis, where the width is
-/// measured by the metric itself (so ignored coordinates are never split and weights count);
-/// every node keeps the tight box of its points, and a query visits the boxes nearest first,
-/// pruning a box whose `box_distance_bound` exceeds the best distance found.
-/// Without a box bound, `if constexpr` turns the index into a linear scan (every point stays
-/// in the buffer), the same as `BruteForceIndex`.
+/// times; no merge builds more than `max_merge` points, so no insert blocks for long. A tree node
+/// splits at about the median of its widest axis, where the width is measured by the metric itself
+/// (so ignored coordinates are never split and weights count); every node keeps the tight box of
+/// its points, and a query visits the boxes nearest first, pruning a box whose `box_distance_bound`
+/// exceeds the best distance found. Without a box bound, `if constexpr` turns the index into a
+/// linear scan (every point stays in the buffer), the same as `BruteForceIndex`.
 ///
 /// Complexity (n points, d coordinates): `build` O(n log n); `insert` O(log^2 n) amortised;
 /// `nearest` sub-linear for well-spread data (about O(log^2 n) leaf visits in low dimension),
@@ -80,7 +80,8 @@ class SpatialIndex {
   /// An empty index over `metric`.
   explicit SpatialIndex(Metric metric = Metric{}, Params params = {})
       : metric_(std::move(metric)), params_(params), prune_factor_(1.0 + params.approximation) {
-    assert(params_.leaf_size >= 1 && params_.buffer_size >= 1 && params_.max_merge >= params_.buffer_size);
+    assert(params_.leaf_size >= 1 && params_.buffer_size >= 1 &&
+           params_.max_merge >= params_.buffer_size);
     assert(params_.approximation >= 0.0 && prune_factor_ < std::numeric_limits<double>::infinity());
     // Nothing reserved: a planner keeps two indices per discrete mode, most of them small.
   }
