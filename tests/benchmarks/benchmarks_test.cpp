@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../sanitized.hpp"
 #include "sabpi/automaton/explicit_dfa.hpp"
 #include "sabpi/benchmarks/fork.hpp"
 #include "sabpi/benchmarks/priors.hpp"
@@ -158,7 +159,7 @@ TEST_SUITE("benchmarks") {
   }
 
   TEST_CASE("Fork: reported values are sound (Monte-Carlo within 4 standard errors)") {
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(5, 2); ++seed) {
       CAPTURE(seed);
       ForkSolver solver(sabpi::fork(), {.seed = seed});
       solver.solve(iterations(25));
@@ -250,7 +251,7 @@ TEST_SUITE("benchmarks") {
   }
 
   TEST_CASE("Rock-Sample: reported values are sound (Monte-Carlo within 4 standard errors)") {
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(5, 2); ++seed) {
       CAPTURE(seed);
       RockSolver solver(sabpi::rock_sample(), {.seed = seed});
       solver.solve(iterations(25));

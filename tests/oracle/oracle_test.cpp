@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "../sanitized.hpp"
 #include "sabpi/automaton/explicit_dfa.hpp"
 #include "sabpi/benchmarks/door_key.hpp"
 #include "sabpi/benchmarks/fire_detection.hpp"
@@ -293,7 +294,7 @@ TEST_SUITE("oracle") {
     const double door_bound = sabpi::oracle_upper_bound(door, planar).value;
     const double fork_bound = sabpi::oracle_upper_bound(fork, planar).value;
     const double rock_bound = sabpi::oracle_upper_bound(rock, planar).value;
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(3, 1); ++seed) {
       CAPTURE(seed);
       CHECK(sabpi_value(door, seed, 100) <= door_bound + 1e-9);
       CHECK(sabpi_value(fork, seed, 100) <= fork_bound + 1e-9);
@@ -302,7 +303,7 @@ TEST_SUITE("oracle") {
     // Fire Detection: 15 iterations per seed (its 12-state quadcopter is slower to grow).
     const auto fire = sabpi::fire_detection();
     const double fire_bound = fire_oracle().value;
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(3, 1); ++seed) {
       CAPTURE(seed);
       CHECK(sabpi_value(fire, seed, 15) <= fire_bound + 1e-9);
     }

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "../sanitized.hpp"
 #include "sabpi/benchmarks/door_key.hpp"
 #include "sabpi/benchmarks/gaps.hpp"
 #include "sabpi/evaluation/monte_carlo.hpp"
@@ -21,11 +23,7 @@ using GapsSolver = sabpi::SaBPI<sabpi::GapsDynamics, sabpi::GapsModel<sabpi::Exp
 
 // The AddressSanitizer build (quality.sanitizers) checks memory safety on the first seeds only:
 // it runs about ten times slower, and the convergence claim is the Release build's to check.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int seeds_checked = 2;
-#else
-constexpr int seeds_checked = 20;
-#endif
+constexpr int seeds_checked = sabpi::test::sanitized ? 2 : 20;
 
 /// Solves `params` with seeds 1..seeds; every seed must reach the optimum within `iterations`.
 void every_seed_reaches(const sabpi::GapsParams& params, double optimum, int seeds,
@@ -93,7 +91,9 @@ TEST_SUITE("solver") {
     // grown from the selected chain only.
     using DoorKeySolver =
         sabpi::SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>>;
-    for (std::uint64_t seed : {2, 8, 10, 14, 16, 20}) {
+    const std::vector<std::uint64_t> stalled = {2, 8, 10, 14, 16, 20};
+    for (std::uint64_t seed : stalled) {
+      if (sabpi::test::sanitized && seed > 8) break;  // two of them under the sanitizers
       CAPTURE(seed);
       DoorKeySolver solver(sabpi::door_key(), {.seed = seed});
       const auto r = solver.solve({.iterations = 1000, .target_value = 1.0});

@@ -9,6 +9,7 @@
 #include <stop_token>
 #include <vector>
 
+#include "../sanitized.hpp"
 #include "door_key_automaton.hpp"
 #include "sabpi/automaton/explicit_dfa.hpp"
 #include "sabpi/benchmarks/door_key.hpp"
@@ -88,7 +89,7 @@ TEST_SUITE("solver") {
 
   TEST_CASE("reported values are sound: Monte-Carlo agrees within 4 standard errors") {
     SUBCASE("Door-Key, perfect observations") {
-      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(10, 3); ++seed) {
         CAPTURE(seed);
         DoorKeySolver solver(sabpi::door_key({.key_prior = {0.5, 0.3, 0.2}}), {.seed = seed});
         solver.solve({.iterations = 15});
@@ -100,7 +101,7 @@ TEST_SUITE("solver") {
       }
     }
     SUBCASE("two exits, imperfect observations") {
-      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(10, 3); ++seed) {
         CAPTURE(seed);
         sabpi::SaBPI<Robot, ForkModel> solver(mini_fork(), {.seed = seed});
         solver.solve({.iterations = 40});
