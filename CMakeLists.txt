@@ -19,6 +19,9 @@ include(CMakeDependentOption)
 cmake_dependent_option(SABPI_QUALITY_TESTS
   "Register the quality gates: header checks, format, sanitizer build, consumer projects" ON
   "SABPI_BUILD_TESTS;PROJECT_IS_TOP_LEVEL" OFF)
+cmake_dependent_option(SABPI_UNITY_TESTS
+  "Compile each test executable as one translation unit: its files share one instantiation of the solver's templates" ON
+  "SABPI_BUILD_TESTS" OFF)
 cmake_dependent_option(SABPI_COMPILE_TESTS
   "Build tests/static and register the negative compile tests of tests/compile_fail" ON
   "SABPI_BUILD_TESTS" OFF)

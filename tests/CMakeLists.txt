@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
 # The test tree. Conventions (docs/building.md), picked up without editing this file:
-#   tests/<component>/**/*_test.cpp  -> one doctest executable test_<component>, one CTest entry
+#   tests/<component>/**/*_test.cpp  -> one doctest executable test_<component> (one translation
+#                                       unit: SABPI_UNITY_TESTS; names in the files' anonymous
+#                                       namespaces must differ), one CTest entry
 #                                       per TEST_CASE, named "<component>.<test case>"
 #   tests/static/*.cpp               -> compile-only checks (static_assert), part of the build
 #   tests/compile_fail/*.cpp         -> must not compile; first line `// expect-error: <regex>`
@@ -42,6 +44,11 @@ foreach(_dir IN LISTS _children)
   set(_scratch "${CMAKE_CURRENT_BINARY_DIR}/${_component}")
   file(MAKE_DIRECTORY "${_scratch}")
   add_executable(${_target} ${_sources})
+  if(SABPI_UNITY_TESTS)
+    # One translation unit per executable: most of a test file's compile time is the solver's
+    # templates, instantiated for the same problem types by its neighbours (docs/building.md).
+    set_target_properties(${_target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   target_link_libraries(${_target} PRIVATE sabpi::sabpi sabpi_doctest_main sabpi_warnings
                                            nlohmann_json::nlohmann_json CLI11::CLI11)
   # Tests may include helpers next to them ("tests/<component>/...") or across components

@@ -21,7 +21,7 @@ using sabpi::AutomatonState;
 using sabpi::Environment;
 using sabpi::ExplicitDfa;
 using sabpi::Letter;
-using Model = sabpi::PoHmm<Eigen::Vector2d, ExplicitDfa>;
+using DfaModel = sabpi::PoHmm<Eigen::Vector2d, ExplicitDfa>;
 
 /// Two states, no atom names: proposition i is letter bit i.
 struct Unnamed {
@@ -44,20 +44,20 @@ TEST_SUITE("belief") {
     auto task = ExplicitDfa::from_ltlf("!closed U open");
     REQUIRE(task.atoms() == std::vector<std::string>{"closed", "open"});
     SUBCASE("the names constructor") {
-      Model model(std::move(task), coin(), {"open", "closed"});
+      DfaModel model(std::move(task), coin(), {"open", "closed"});
       CHECK(model.letter_of({"open"}) == 2U);
       CHECK(model.letter_of({"closed"}) == 1U);
       CHECK(model.letter_of({"open", "closed"}) == 3U);
       CHECK(model.propositions().names() == std::vector<std::string>{"open", "closed"});
     }
     SUBCASE("a proposition the formula does not mention changes no letter") {
-      Model model(std::move(task), coin(), {"open", "closed", "beacon"});
+      DfaModel model(std::move(task), coin(), {"open", "closed", "beacon"});
       CHECK(model.letter_of({"beacon"}) == 0U);
       CHECK(model.letter_of({"open", "beacon"}) == 2U);
     }
     SUBCASE("an atom the problem does not declare") {
       try {
-        Model model(std::move(task), coin(), {"open"});
+        DfaModel model(std::move(task), coin(), {"open"});
         FAIL("no throw");
       } catch (const sabpi::UnknownAtomError& e) {
         CHECK(e.atom() == "closed");
@@ -65,16 +65,16 @@ TEST_SUITE("belief") {
     }
     SUBCASE("Propositions bound before the move, the old way") {
       const sabpi::Propositions props(task, {"open", "closed"});
-      Model model(std::move(task), coin(), props);
+      DfaModel model(std::move(task), coin(), props);
       CHECK(model.letter_of({"open"}) == 2U);
       CHECK(model.letter_of({"closed"}) == 1U);
     }
     SUBCASE("Propositions bound after the move: an error, not labels without letters") {
-      Model first(std::move(task), coin(), {"open", "closed"});
+      DfaModel first(std::move(task), coin(), {"open", "closed"});
       const sabpi::Propositions late(task, {"open", "closed"});  // NOLINT: task moved from
       CHECK(late.atoms().empty());
       try {
-        Model second(first.automaton(), coin(), late);
+        DfaModel second(first.automaton(), coin(), late);
         FAIL("no throw");
       } catch (const sabpi::ValidationError& e) {
         CHECK(e.field() == "propositions.atoms");
@@ -85,7 +85,7 @@ TEST_SUITE("belief") {
     SUBCASE("Propositions of another automaton") {
       const auto other = ExplicitDfa::from_ltlf("F open");
       const sabpi::Propositions props(other, {"open", "closed"});
-      CHECK_THROWS_AS(Model(std::move(task), coin(), props), sabpi::ValidationError);
+      CHECK_THROWS_AS(DfaModel(std::move(task), coin(), props), sabpi::ValidationError);
     }
   }
 

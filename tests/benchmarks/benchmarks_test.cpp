@@ -47,6 +47,13 @@ sabpi::Limits iterations(std::uint64_t n) {
   return limits;
 }
 
+/// At most n iterations, stopping once the value exceeds `above` (what the test claims).
+sabpi::Limits iterations_until_above(std::uint64_t n, double above) {
+  sabpi::Limits limits = iterations(n);
+  limits.target_value = above + 1e-5;
+  return limits;
+}
+
 template <class Solver>
 sabpi::MonteCarloResult monte_carlo(const Solver& solver, std::size_t runs, std::uint64_t seed) {
   return sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model, solver.policy(),
@@ -170,7 +177,7 @@ TEST_SUITE("benchmarks") {
 
   TEST_CASE("Fork: a longer solve finds a policy that reaches the exit") {
     ForkSolver solver(sabpi::fork(), {.seed = 2});
-    solver.solve(iterations(200));
+    solver.solve(iterations_until_above(200, 0.5));
     CHECK(solver.value() > 0.5 + 1e-6);  // better than any policy that does not look
     CHECK(solver.value() <= fork_optimum + 1e-9);
     CHECK(solver.policy().num_branch_points() >= 1);
@@ -262,7 +269,7 @@ TEST_SUITE("benchmarks") {
 
   TEST_CASE("Rock-Sample: a longer solve samples a rock") {
     RockSolver solver(sabpi::rock_sample(), {.seed = 1});
-    solver.solve(iterations(200));
+    solver.solve(iterations_until_above(200, 0.7));
     CHECK(solver.value() > 0.7 + 1e-6);  // better than sampling blindly
     CHECK(solver.value() <= rock_optimum + 1e-9);
     check_sound(solver, 599);

@@ -5,15 +5,11 @@
 
 #include <cmath>
 
+#include "drive.hpp"
+
 namespace {
 
-/// Steps n times from x under the constant control u.
-template <class D>
-typename D::State drive(const D& d, typename D::State x, const typename D::Control& u, double dt,
-                        int n) {
-  for (int i = 0; i < n; ++i) x = d.step(x, u, dt);
-  return x;
-}
+using sabpi::test::drive;
 
 /// Position error of the car after t_end on the closed-form circle of radius v / ω.
 template <class I>

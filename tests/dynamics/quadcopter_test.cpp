@@ -6,16 +6,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "drive.hpp"
+
 namespace {
 
 using Quad = sabpi::Quadcopter;
 
-template <class D>
-typename D::State drive(const D& d, typename D::State x, const typename D::Control& u, double dt,
-                        int n) {
-  for (int i = 0; i < n; ++i) x = d.step(x, u, dt);
-  return x;
-}
+using sabpi::test::drive;
 
 Quad::State hover_state(double yaw) {
   Quad::State x = Quad::State::Zero();

@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include <sabpi/ltlf/ltlf.hpp>
 #include <sabpi/ltlf/patterns.hpp>
 
+#include "../sanitized.hpp"
 #include "mona_oracle.hpp"
 #include "reference.hpp"
 
@@ -95,7 +97,9 @@ TEST_SUITE("ltlf") {
       "atoms") {
     std::mt19937_64 rng(20260212);
     std::vector<Formula> formulas;
-    for (int i = 0; i < 2000; ++i) {
+    // the first 300 under the sanitizers: most of the time is MONA's, which they do not check
+    const auto count = static_cast<int>(sabpi::test::seeds_to_check(2000, 300));
+    for (int i = 0; i < count; ++i) {
       const int size = 1 + static_cast<int>(rng() % 20);
       const int atoms = 1 + static_cast<int>(rng() % 5);
       formulas.push_back(sabpi_test::random_formula(rng, size, atoms));
@@ -118,9 +122,10 @@ TEST_SUITE("ltlf") {
       }
     }
     for (std::size_t start = 0; start < formulas.size(); start += 500) {
+      const std::size_t end = std::min(start + 500, formulas.size());
       const std::vector<Formula> batch(formulas.begin() + std::ptrdiff_t(start),
-                                       formulas.begin() + std::ptrdiff_t(start + 500));
-      CHECK(check_against_mona(batch) == 500);
+                                       formulas.begin() + std::ptrdiff_t(end));
+      CHECK(check_against_mona(batch) == end - start);
     }
   }
 }

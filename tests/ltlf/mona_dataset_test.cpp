@@ -13,6 +13,7 @@
 
 #include <sabpi/ltlf/ltlf.hpp>
 
+#include "../sanitized.hpp"
 #include "mona_oracle.hpp"
 
 namespace {
@@ -69,7 +70,11 @@ std::size_t check_dataset(std::size_t stride) {
 
 TEST_SUITE("ltlf") {
   TEST_CASE("MONA: every sixth synthesis benchmark formula (51 of 302)") {
-    CHECK(check_dataset(6) == 51);
+    // every 30th under the sanitizers (11 formulas): most of the time is MONA's
+    if (sabpi::test::sanitized)
+      CHECK(check_dataset(30) == 11);
+    else
+      CHECK(check_dataset(6) == 51);
   }
 
   // All 302 take MONA about two minutes on a loaded machine: run with SABPI_LTLF_FULL=1.

@@ -16,7 +16,7 @@
 
 namespace {
 
-std::string example(const std::string& name) {
+std::string quoted_example(const std::string& name) {
   return sabpi::test::shell_quote(std::string(SABPI_SOURCE_DIR) + "/examples/problems/" + name +
                                   ".yaml");
 }
@@ -36,7 +36,7 @@ TEST_SUITE("scenario") {
       CAPTURE(env);
       const std::string budget = " --seed 5 --iterations 8";
       const auto a = plan_json(std::string("--env ") + env + budget);
-      const auto b = plan_json("--problem " + example(env) + budget);
+      const auto b = plan_json("--problem " + quoted_example(env) + budget);
       CHECK(b["env"] == env);
       CHECK(b["value"].get<double>() == a["value"].get<double>());
       CHECK(b["iterations"] == a["iterations"]);
@@ -63,10 +63,11 @@ TEST_SUITE("scenario") {
           std::string::npos);
     const auto neither = sabpi::test::run("plan --iterations 1 2>&1");
     CHECK(neither.status == 2);
-    const auto both = sabpi::test::run("plan --env fork --problem " + example("fork") + " 2>&1");
+    const auto both =
+        sabpi::test::run("plan --env fork --problem " + quoted_example("fork") + " 2>&1");
     CHECK(both.status == 2);
-    const auto acceptance =
-        sabpi::test::run("plan --problem " + example("fork") + " --acceptance sometimes 2>&1");
+    const auto acceptance = sabpi::test::run("plan --problem " + quoted_example("fork") +
+                                             " --acceptance sometimes 2>&1");
     CHECK(acceptance.status == 2);
   }
 
@@ -76,12 +77,12 @@ TEST_SUITE("scenario") {
     // stops there), so every execution succeeds (success rate 1, standard error 0).
     const auto policy = sabpi::test::scratch("door-key.json");
     const auto csv = sabpi::test::scratch("door-key.csv");
-    const auto planned =
-        plan_json("--problem " + example("door-key") + " --seed 3 --iterations 400 --policy-json " +
-                  sabpi::test::shell_quote(policy.string()));
+    const auto planned = plan_json("--problem " + quoted_example("door-key") +
+                                   " --seed 3 --iterations 400 --policy-json " +
+                                   sabpi::test::shell_quote(policy.string()));
     REQUIRE(planned["value"].get<double>() == 1.0);
-    const auto r = sabpi::test::run("simulate --problem " + example("door-key") + " --policy " +
-                                    sabpi::test::shell_quote(policy.string()) +
+    const auto r = sabpi::test::run("simulate --problem " + quoted_example("door-key") +
+                                    " --policy " + sabpi::test::shell_quote(policy.string()) +
                                     " --runs 300 --seed 2 --trajectory " +
                                     sabpi::test::shell_quote(csv.string()));
     REQUIRE(r.status == 0);
@@ -96,15 +97,16 @@ TEST_SUITE("scenario") {
     CHECK(first.find(",0,1,1,0,0,\"\",\"\",0") != std::string::npos);
 
     // Under another acceptance reading it is another problem: refused too.
-    const auto trace = sabpi::test::run("simulate --problem " + example("door-key") +
+    const auto trace = sabpi::test::run("simulate --problem " + quoted_example("door-key") +
                                         " --acceptance trace --policy " +
                                         sabpi::test::shell_quote(policy.string()) + " 2>&1");
     CHECK(trace.status == 2);
     CHECK(trace.out.find("+trace") != std::string::npos);
 
     // The same policy on another problem is refused.
-    const auto other = sabpi::test::run("simulate --problem " + example("fork") + " --policy " +
-                                        sabpi::test::shell_quote(policy.string()) + " 2>&1");
+    const auto other =
+        sabpi::test::run("simulate --problem " + quoted_example("fork") + " --policy " +
+                         sabpi::test::shell_quote(policy.string()) + " 2>&1");
     CHECK(other.status == 2);
     CHECK(other.out.find("made for the problem 'door-key'") != std::string::npos);
   }
@@ -113,11 +115,11 @@ TEST_SUITE("scenario") {
     if (!sabpi::test::have_cli()) return;
     // Every row of `bench --problems` is the run `plan --problem` makes with that row's seed.
     const auto csv = sabpi::test::scratch("bench.csv");
-    const auto r =
-        sabpi::test::run("bench --problems " + example("fork") + " " + example("door-key") +
-                         " --algorithms sabpi --trials 2 --iterations 6 --no-bound -q "
-                         "--csv " +
-                         sabpi::test::shell_quote(csv.string()) + " 2>&1");
+    const auto r = sabpi::test::run("bench --problems " + quoted_example("fork") + " " +
+                                    quoted_example("door-key") +
+                                    " --algorithms sabpi --trials 2 --iterations 6 --no-bound -q "
+                                    "--csv " +
+                                    sabpi::test::shell_quote(csv.string()) + " 2>&1");
     REQUIRE_MESSAGE(r.status == 0, r.out);
     std::ifstream in(csv);
     std::string line;
@@ -132,7 +134,7 @@ TEST_SUITE("scenario") {
       // seconds,iteration_limit,base_seed,version
       REQUIRE(f.size() == 14);
       const auto plan =
-          plan_json("--problem " + example(f[0]) + " --seed " + f[3] + " --iterations 6");
+          plan_json("--problem " + quoted_example(f[0]) + " --seed " + f[3] + " --iterations 6");
       CHECK(plan["value"].get<double>() == std::stod(f[6]));
       CHECK(plan["iterations"].get<std::uint64_t>() == std::stoull(f[8]));
       CHECK(plan["nodes"].get<std::uint64_t>() == std::stoull(f[9]));

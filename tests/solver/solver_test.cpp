@@ -78,6 +78,7 @@ TEST_SUITE("solver") {
   TEST_CASE("Door-Key reaches the optimum 1.0 within 600 iterations") {
     // Seeds that reach it (44 of 60 seeds do; docs/semantics.md, "Known limits").
     for (std::uint64_t seed : {1, 3, 4, 5, 6, 9}) {
+      if (sabpi::test::sanitized && seed > 3) break;  // two of them under the sanitizers
       CAPTURE(seed);
       DoorKeySolver solver(sabpi::door_key(), {.seed = seed});
       const auto result = solver.solve({.iterations = 600, .target_value = 1.0});
@@ -89,7 +90,7 @@ TEST_SUITE("solver") {
 
   TEST_CASE("reported values are sound: Monte-Carlo agrees within 4 standard errors") {
     SUBCASE("Door-Key, perfect observations") {
-      for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(10, 3); ++seed) {
+      for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(10, 2); ++seed) {
         CAPTURE(seed);
         DoorKeySolver solver(sabpi::door_key({.key_prior = {0.5, 0.3, 0.2}}), {.seed = seed});
         solver.solve({.iterations = 15});
@@ -101,7 +102,7 @@ TEST_SUITE("solver") {
       }
     }
     SUBCASE("two exits, imperfect observations") {
-      for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(10, 3); ++seed) {
+      for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(10, 2); ++seed) {
         CAPTURE(seed);
         sabpi::SaBPI<Robot, ForkModel> solver(mini_fork(), {.seed = seed});
         solver.solve({.iterations = 40});
@@ -116,7 +117,7 @@ TEST_SUITE("solver") {
 
   TEST_CASE("the value approaches the known optimum of the imperfect-observation problem") {
     sabpi::SaBPI<Robot, ForkModel> solver(mini_fork(), {.seed = 5});
-    solver.solve({.iterations = 400});
+    solver.solve({.iterations = 400, .target_value = 0.7 + 1e-5});  // stops once it is shown
     CHECK(solver.value() > 0.7 + 1e-6);  // better than any policy that does not observe
     CHECK(solver.value() <= fork_optimum + 1e-9);
     CHECK(solver.policy().num_branch_points() >= 1);
