@@ -17,6 +17,14 @@ in JSON, `elapsed`). `measured` blocks (`<!-- measured: COMMAND -->` ... `<!-- /
 depend on the machine (a time limit): --update rewrites them and the line after their fence,
 which says when and at which commit they were measured; --check leaves them alone.
 
+`usage-table` blocks (`<!-- usage-table -->` ... `<!-- /usage-table -->`) hold a Markdown table of
+tool runs that fail, one per row: | `sabpi ARGS` | status | `first line of stderr` | ... The command
+is the first cell's code span, or a `<!-- run: COMMAND -->` comment in that cell where the cell
+describes the input in words; it runs in a scratch directory with `sabpi` the built tool and `$C`
+the bench CSV corpus (tests/fuzz/corpus/bench_csv). --check compares the status and the third
+cell's first code span, where `...` stands for any text (a path left out); the rest of a cell is
+commentary. --update rewrites the rows that differ.
+
 Commands run with bash from the repository root; `build/bin/` at the start of a command (or
 after `&&`, `|`, `;`) is the --bin directory. Usage:
     update_docs.py --update [--bin DIR] [--only measured|output] [FILE...]
@@ -30,6 +38,7 @@ import pathlib
 import re
 import subprocess
 import sys
+import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OPEN = re.compile(r"^<!-- (output|measured): (.*) -->$")
@@ -60,6 +69,75 @@ def mask(text):
     for pattern, repl in MASKS:
         text = pattern.sub(repl, text)
     return text
+
+
+TABLE_OPEN, TABLE_CLOSE = "<!-- usage-table -->", "<!-- /usage-table -->"
+RUN = re.compile(r"<!-- run: (.*?) -->")
+CODE = re.compile(r"`([^`]*)`")
+CELL = re.compile(r"(?<!\\)\|")
+
+
+def cells(row):
+    """The cells of a Markdown table row (`\\|` inside a cell is not a separator)."""
+    parts = CELL.split(row.strip())
+    return [p.strip() for p in parts[1:-1]]
+
+
+def usage_run(command, bindir):
+    """(status, first stderr line) of a usage-table command, run in a scratch directory."""
+    corpus = ROOT / "tests" / "fuzz" / "corpus" / "bench_csv"
+    prelude = f'sabpi() {{ "{bindir}/sabpi" "$@"; }}; C="{corpus}"; '
+    with tempfile.TemporaryDirectory() as scratch:
+        p = subprocess.run(["bash", "-c", prelude + command], cwd=scratch, capture_output=True,
+                           text=True, timeout=600)
+    first = next((line for line in p.stderr.split("\n") if line.strip()), "")
+    return p.returncode, first
+
+
+def usage_matches(expected, actual):
+    """Whether `actual` is `expected`, where `...` in expected stands for any text."""
+    pattern = ".*".join(re.escape(part) for part in expected.split("..."))
+    return re.fullmatch(pattern, actual) is not None
+
+
+def usage_rows(lines, rel, bindir, update, failures):
+    """Checks (or rewrites) every usage-table row; returns the rows checked and rewritten."""
+    checked, rewritten, i = 0, 0, 0
+    while i < len(lines):
+        if lines[i] != TABLE_OPEN:
+            i += 1
+            continue
+        j = i + 3  # after the header and its separator
+        while j < len(lines) and lines[j] != TABLE_CLOSE:
+            row = lines[j]
+            where = f"{rel}:{j + 1}"
+            c = cells(row)
+            run_comment = RUN.search(c[0]) if c else None
+            spans = CODE.findall(c[0]) if c else []
+            command = run_comment.group(1) if run_comment else (spans[0] if spans else "")
+            expected = CODE.findall(c[2]) if len(c) >= 3 else []
+            if not (run_comment or command.startswith("sabpi ")) or not expected:
+                failures.append(f"{where}: a usage-table row needs | `sabpi ...` (or <!-- run: -->) "
+                                "| status | `stderr` |")
+                j += 1
+                continue
+            status, first = usage_run(command, bindir)
+            want = expected[0].replace("\\|", "|")
+            ok = c[1] == str(status) and usage_matches(want, first)
+            checked += 1
+            if not ok and update:
+                c[1] = str(status)
+                c[2] = c[2].replace(f"`{expected[0]}`", "`" + first.replace("|", "\\|") + "`", 1)
+                lines[j] = "| " + " | ".join(c) + " |"
+                rewritten += 1
+            elif not ok:
+                failures.append(f"{where}: `{command}` now gives status {status} and "
+                                f"`{first}`; the table says {c[1]} and `{want}`")
+            j += 1
+        if j >= len(lines):
+            raise RuntimeError(f"{rel}:{i + 1}: unclosed {TABLE_OPEN}")
+        i = j + 1
+    return checked, rewritten
 
 
 def blocks(lines):
@@ -139,7 +217,13 @@ def main():
             else:
                 tail = [stamp] if kind == "measured" else []
                 edits.append((j + 1, end, new, tail))
-        for start, end, new, tail in reversed(edits):
+        if not a.only or a.only == "output":
+            rows, rewritten = usage_rows(lines, rel, bindir, a.update, failures)
+            checked += rows
+            updated += rewritten
+            if rewritten:
+                edits.append(None)
+        for start, end, new, tail in reversed([e for e in edits if e]):
             # Keep the closing fence; the measured stamp is the line after it.
             lines[start:end] = new + ["```"] + tail
             updated += 1

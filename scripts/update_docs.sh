@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Rewrites every command output quoted in README.md and docs/*.md (between <!-- output: CMD -->
-# or <!-- measured: CMD --> and <!-- /output --> or <!-- /measured -->) by running CMD with the
-# built tool; scripts/update_docs.py says how. Build what the blocks run first:
+# or <!-- measured: CMD --> and <!-- /output --> or <!-- /measured -->, and the rows of the
+# <!-- usage-table --> tables of failing runs) by running CMD with the built tool;
+# scripts/update_docs.py says how. Build what the blocks run first:
 #   cmake --build build --target sabpi example_readme_sample example_your_robot_your_task
 # then:
 #   bash scripts/update_docs.sh                   rewrite them all (measured ones get today's date)
