@@ -7,14 +7,11 @@
 #include <cstdint>
 #include <numbers>
 
+#include "drive.hpp"
+
 namespace {
 
-template <class D>
-typename D::State drive(const D& d, typename D::State x, const typename D::Control& u, double dt,
-                        int n) {
-  for (int i = 0; i < n; ++i) x = d.step(x, u, dt);
-  return x;
-}
+using sabpi::test::drive;
 
 }  // namespace
 
