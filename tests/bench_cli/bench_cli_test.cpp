@@ -279,6 +279,34 @@ TEST_SUITE("bench_cli") {
     CHECK(file_text(scratch("guard_v1_out.csv")) == file_text(v1));
   }
 
+  TEST_CASE("bench merge: traces carry the settings; those of other experiments are refused") {
+    if (!have_cli()) return;
+    const fs::path a = scratch("trace_a.csv"), b = scratch("trace_b.csv");
+    REQUIRE(run(tiny_grid + " --shard 1/2 --csv " + shell_path(scratch("trace_a_runs.csv")) +
+                " --trace " + shell_path(a))
+                .status == 0);
+    REQUIRE(run("bench --envs door-key,fork --algorithms sabpi,rrt --trials 2 --iterations 4 -q "
+                "--no-bound --shard 2/2 --csv " +
+                shell_path(scratch("trace_b_runs.csv")) + " --trace " + shell_path(b))
+                .status == 0);
+    const std::string text = file_text(a);
+    CHECK(text.rfind("env,algorithm,trial,seconds,value,time_limit,iteration_limit,base_seed,"
+                     "version\n",
+                     0) == 0);
+    const Run mixed = run("bench merge -o " + shell_path(scratch("trace_out.csv")) + " " +
+                          shell_path(a) + " " + shell_path(b) + " 2>&1");
+    CHECK(mixed.status == 2);
+    CHECK(mixed.out.find("iteration_limit '4'") != std::string::npos);
+    CHECK(!fs::exists(scratch("trace_out.csv")));
+    // A trace of sabpi 0.1 (no settings) still merges.
+    const fs::path v1 = scratch("trace_v1.csv");
+    std::ofstream(v1) << "env,algorithm,trial,seconds,value\nfork,sabpi,0,0.5,0.25\n";
+    CHECK(run("bench merge -o " + shell_path(scratch("trace_v1_out.csv")) + " " + shell_path(v1) +
+              " >/dev/null")
+              .status == 0);
+    CHECK(file_text(scratch("trace_v1_out.csv")) == file_text(v1));
+  }
+
   TEST_CASE("bench plot: values outside [0, 1], unknown envs and empty CSVs are errors") {
     if (!have_cli()) return;
     const std::string head =

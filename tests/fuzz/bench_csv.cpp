@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const sabpi::cli::UsageError&) {
     }
     if (bench::is_runs_header(files[0].header)) bench::plot_runs(files[0], known, emit);
-    if (files[0].header == bench::trace_header) bench::plot_trace(files[0], known, emit);
+    if (bench::is_trace_header(files[0].header)) bench::plot_trace(files[0], known, emit);
   } catch (const sabpi::cli::UsageError&) {
   }
   return 0;

@@ -208,12 +208,15 @@ int main(int argc, char** argv) {
            sig, pick(0, 900), "plan (solve, evaluate, write)");
   }
   for (int i = 0; i < 8; ++i) {
-    inject(dir,
-           {sabpi, "bench", "--envs", "fork,door-key", "--algorithms", "sabpi,rrt", "--trials", "2",
-            "--iterations", "15", "--no-bound", "-q", "--csv", "runs.csv", "--trace", "trace.csv"},
-           {{dir / "runs.csv", valid_csv(runs_head)},
-            {dir / "trace.csv", valid_csv("env,algorithm,trial,seconds,value")}},
-           signals[i % 4], pick(0, 600), "bench grid (between and during rows)");
+    inject(
+        dir,
+        {sabpi, "bench", "--envs", "fork,door-key", "--algorithms", "sabpi,rrt", "--trials", "2",
+         "--iterations", "15", "--no-bound", "-q", "--csv", "runs.csv", "--trace", "trace.csv"},
+        {{dir / "runs.csv", valid_csv(runs_head)},
+         {dir / "trace.csv",
+          valid_csv(
+              "env,algorithm,trial,seconds,value,time_limit,iteration_limit,base_seed,version")}},
+        signals[i % 4], pick(0, 600), "bench grid (between and during rows)");
   }
   // A large merge: shards of 40000 rows each, so that reading and writing take a while.
   if (!fs::exists(dir / "shard1.csv") || !fs::exists(dir / "shard2.csv")) {

@@ -301,6 +301,7 @@ int run_grid(const BenchOptions& opt) {
   std::string trace = std::string(trace_header) + '\n';
   const std::string settings = ',' + (opt.iterations ? std::to_string(*opt.iterations) : "") + ',' +
                                std::to_string(opt.base_seed) + ',' + SABPI_VERSION;
+  const std::string time_limit = opt.seconds ? exact(*opt.seconds) : "";
 
   // SIGINT or SIGTERM stops the run under way (not recorded: it did not get its budget) and
   // ends the grid with the finished runs written, status 130.
@@ -331,13 +332,12 @@ int run_grid(const BenchOptions& opt) {
         break;
       }
       csv += run.env + ',' + run.algorithm + ',' + std::to_string(run.trial) + ',' +
-             std::to_string(params.seed) + ',' + std::to_string(prior_seed) + ',' +
-             (opt.seconds ? exact(*opt.seconds) : "") + ',' + exact(r.value) + ',' + bound + ',' +
-             std::to_string(r.iterations) + ',' + std::to_string(r.nodes) + ',' +
-             fixed(r.seconds, 6) + settings + '\n';
+             std::to_string(params.seed) + ',' + std::to_string(prior_seed) + ',' + time_limit +
+             ',' + exact(r.value) + ',' + bound + ',' + std::to_string(r.iterations) + ',' +
+             std::to_string(r.nodes) + ',' + fixed(r.seconds, 6) + settings + '\n';
       for (const auto& [s, v] : r.trace)
         trace += run.env + ',' + run.algorithm + ',' + std::to_string(run.trial) + ',' +
-                 fixed(s, 6) + ',' + exact(v) + '\n';
+                 fixed(s, 6) + ',' + exact(v) + ',' + time_limit + settings + '\n';
       sabpi::cli::write_file_atomically(opt.csv, csv, "CSV");
       if (!opt.trace.empty()) sabpi::cli::write_file_atomically(opt.trace, trace, "trace CSV");
       ++recorded;
@@ -420,7 +420,7 @@ int run_plot(const PlotOptions& opt) {
   std::optional<CsvFile> trace;
   if (!opt.trace.empty()) {
     trace = read_csv(opt.trace);
-    if (trace->header != trace_header)
+    if (!is_trace_header(trace->header))
       throw UsageError("'" + opt.trace + "' is not a bench trace CSV");
   }
   std::error_code ec;

@@ -47,7 +47,16 @@ inline constexpr std::string_view settings_columns[] = {"time_limit", "iteration
 inline bool is_runs_header(std::string_view header) {
   return header == runs_header || header == runs_header_v1;
 }
-inline constexpr std::string_view trace_header = "env,algorithm,trial,seconds,value";
+/// The trace CSV: one row per improvement of a run's value, with the runs CSV's settings so
+/// that `merge` refuses the traces of different experiments too.
+inline constexpr std::string_view trace_header =
+    "env,algorithm,trial,seconds,value,time_limit,iteration_limit,base_seed,version";
+/// The trace CSV of sabpi 0.1 and earlier (no settings): still read.
+inline constexpr std::string_view trace_header_v1 = "env,algorithm,trial,seconds,value";
+
+inline bool is_trace_header(std::string_view header) {
+  return header == trace_header || header == trace_header_v1;
+}
 
 inline std::optional<std::uint64_t> parse_uint(std::string_view s) {
   std::uint64_t v = 0;
@@ -208,9 +217,9 @@ struct Merged {
 inline Merged merge_csv(const std::vector<CsvFile>& inputs, const KnownNames& known) {
   Merged m;
   m.header = inputs.front().header;
-  if (!is_runs_header(m.header) && m.header != trace_header)
+  if (!is_runs_header(m.header) && !is_trace_header(m.header))
     throw UsageError("'" + inputs.front().path + "' is neither a bench CSV nor a trace CSV");
-  m.is_trace = m.header == trace_header;
+  m.is_trace = is_trace_header(m.header);
 
   struct Row {
     RowKey key;
