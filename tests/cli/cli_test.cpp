@@ -119,6 +119,22 @@ TEST_SUITE("cli") {
     CHECK(std::abs(3 * value - std::round(3 * value)) <= 1e-9);
   }
 
+  TEST_CASE("plan: a benchmark whose bound is known to be reached stops there, as optimal") {
+    if (!have_cli()) return;
+    // Fork with the paper's prior: the oracle's 0.65 is reached (docs/benchmarks.md).
+    const nlohmann::json j =
+        parse_report(run("plan --env fork --seed 1 --iterations 2000 --report json -q"));
+    CHECK(j["stop_reason"] == "optimal");
+    CHECK(j["optimum"].get<double>() == j["upper_bound"].get<double>());
+    CHECK(j["value"].get<double>() >= j["upper_bound"].get<double>() - 1e-9);
+    CHECK(j["iterations"].get<std::uint64_t>() < 2000);
+    // A randomised prior: the bound's tightness is not known, so no optimum.
+    const nlohmann::json r =
+        parse_report(run("plan --env fork --prior-seed 3 --iterations 3 --report json -q"));
+    CHECK(r["optimum"].is_null());
+    CHECK(r["stop_reason"] == "iterations");
+  }
+
   TEST_CASE("plan door-key: a value strictly between 0 and 1 survives Monte-Carlo too") {
     if (!have_cli()) return;
     // Seed 2 stops at 60 iterations short of the optimum (2/3 on the build this was written

@@ -78,8 +78,10 @@ TEST_SUITE("solver") {
 
   TEST_CASE("Gaps: the converged policy's value is what executing it gives") {
     GapsSolver solver(sabpi::gaps({.accuracy = 0.7}), {.seed = 3});
-    const auto r = solver.solve({.iterations = 600, .target_value = 0.7});
+    // 0.7 is this problem's optimum (docs/semantics.md): the solve stops there, "optimal".
+    const auto r = solver.solve({.iterations = 600, .optimum = 0.7});
     REQUIRE(r.value == doctest::Approx(0.7));
+    CHECK(r.reason == sabpi::StopReason::optimal);
     const auto mc = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model,
                                            solver.policy(), 20000, sabpi::Rng(11));
     CHECK(mc.mismatches == 0);

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
-// When solve() stops by itself: at value 1 (`target`, with no limit given) and when no node
-// can grow (`exhausted`); empty iterations do not use up an iteration limit.
+// When solve() stops by itself: at value 1 (`target`, with no limit given), at a known optimum
+// (`optimal`) and when no node can grow (`exhausted`); empty iterations do not use up an
+// iteration limit.
 
 #include <doctest/doctest.h>
 
 #include <cstdint>
+#include <limits>
+#include <string>
 
 #include "sabpi/automaton/explicit_dfa.hpp"
 #include "sabpi/belief/environment.hpp"
@@ -49,6 +52,23 @@ sabpi::Problem<Robot, Model> doomed() {
 
 using Solver = sabpi::SaBPI<Robot, Model>;
 
+/// The RRT expander, except that it has nothing to grow in its first `Cold` iterations: they
+/// are empty ones (as when the selected subtree holds no node that can grow).
+template <std::uint64_t Cold>
+struct ColdStartExpander : sabpi::RrtExpander<Robot> {
+  using sabpi::RrtExpander<Robot>::RrtExpander;
+  void clear() {
+    sabpi::RrtExpander<Robot>::clear();
+    ++iterations;
+  }
+  std::size_t size() const { return iterations <= Cold ? 0 : sabpi::RrtExpander<Robot>::size(); }
+  std::uint64_t iterations = 0;
+};
+
+template <std::uint64_t Cold>
+using ColdSolver =
+    sabpi::SaBPI<Robot, Model, sabpi::UniformSampler<Robot>, ColdStartExpander<Cold>>;
+
 }  // namespace
 
 TEST_SUITE("solver") {
@@ -75,6 +95,42 @@ TEST_SUITE("solver") {
     CHECK(r.statistics.nodes == 1);
   }
 
+  TEST_CASE("empty iterations do not use up an iteration limit; a long run of them does") {
+    ColdSolver<7> cold(reach({1, 1}), {.k = 1, .seed = 3});
+    const sabpi::SolveResult r = cold.solve({.iterations = 5});
+    CHECK(r.reason == sabpi::StopReason::iterations);
+    CHECK(r.statistics.iterations == 7 + 5);  // 7 empty ones, then the 5 of the limit
+    CHECK(r.statistics.expansions > 0);
+    // An expander that never finds a node: 1000 empty iterations in a row are free, then each
+    // counts, so that the solve still ends.
+    ColdSolver<std::numeric_limits<std::uint64_t>::max()> never(reach({1, 1}), {.k = 1});
+    const sabpi::SolveResult n = never.solve({.iterations = 5});
+    CHECK(n.reason == sabpi::StopReason::iterations);
+    CHECK(n.statistics.iterations == 1000 + 5);
+    CHECK(n.statistics.expansions == 0);
+  }
+
+  TEST_CASE("a known optimum stops the solve as optimal; bad limits are rejected by name") {
+    Solver solver(doomed(), {.k = 50, .seed = 1});
+    // Value 0 is this problem's optimum: nothing to do.
+    const sabpi::SolveResult r = solver.solve({.iterations = 10, .optimum = 0.0});
+    CHECK(r.reason == sabpi::StopReason::optimal);
+    CHECK(r.statistics.iterations == 0);
+    const auto field_of = [&](const sabpi::Limits& limits) {
+      try {
+        solver.solve(limits);
+      } catch (const sabpi::ValidationError& e) {
+        return e.field();
+      }
+      return std::string("none");
+    };
+    CHECK(field_of({.optimum = 1.5}) == "limits.optimum");
+    CHECK(field_of({.optimum = -0.1}) == "limits.optimum");
+    CHECK(field_of({.seconds = std::numeric_limits<double>::quiet_NaN()}) == "limits.seconds");
+    CHECK(field_of({.target_value = std::numeric_limits<double>::quiet_NaN()}) ==
+          "limits.target_value");
+  }
+
   TEST_CASE("limit_reached: a target above 1 acts as 1, in the documented order") {
     const sabpi::Limits none{};
     const auto never = std::chrono::steady_clock::time_point::max();
@@ -84,5 +140,9 @@ TEST_SUITE("solver") {
     CHECK(sabpi::limit_reached(three, 3, 0.4, 1, 1, never) == sabpi::StopReason::iterations);
     CHECK(sabpi::limit_reached(three, 3, 0.5, 1, 1, never) == sabpi::StopReason::target);
     CHECK(sabpi::limit_reached(three, 2, 0.4, 1, 1, never) == std::nullopt);
+    const sabpi::Limits known{.target_value = 0.9, .optimum = 0.6};
+    CHECK(sabpi::limit_reached(known, 0, 0.6, 1, 1, never) == sabpi::StopReason::optimal);
+    CHECK(sabpi::limit_reached(known, 0, 0.95, 1, 1, never) == sabpi::StopReason::target);
+    CHECK(sabpi::limit_reached(known, 0, 0.5, 1, 1, never) == std::nullopt);
   }
 }

@@ -4,7 +4,8 @@
 /// The benchmark environments and planning algorithms of the `sabpi` tool, shared by `plan`
 /// (one solve) and `bench` (the experiment grid).
 ///
-/// An environment is a struct with a `name`, a one-line `summary` and
+/// An environment is a struct with a `name`, a one-line `summary`,
+/// `static bool bound_is_tight(const EnvOptions&)` (whether the oracle bound is reached) and
 /// `static auto problem(const EnvOptions&)`, which builds its `Problem<D, M>`; the problem
 /// types differ, so dispatch by name hands the problem to a generic callable:
 ///
@@ -80,6 +81,8 @@ struct DoorKeyEnv {
     }
     return door_key(benchmark_task(door_key_task), params);
   }
+  /// Perfect observations: trying the keys in turn always succeeds, the bound's 1.
+  static bool bound_is_tight(const EnvOptions&) { return true; }
 };
 
 struct ForkEnv {
@@ -93,6 +96,8 @@ struct ForkEnv {
     params.right_blocked = prior[1];
     return sabpi::fork(params);
   }
+  /// The paper's prior: SaBPI reaches the bound, 0.65 (docs/benchmarks.md).
+  static bool bound_is_tight(const EnvOptions& o) { return !o.prior_seed; }
 };
 
 struct RockSampleEnv {
@@ -105,6 +110,8 @@ struct RockSampleEnv {
         o, 3, o.prior == "paper-b" ? rock_sample_paper_prior_b : rock_sample_paper_prior_a);
     return rock_sample(params);
   }
+  /// The paper's first prior: SaBPI reaches the bound, 0.84008 (docs/benchmarks.md).
+  static bool bound_is_tight(const EnvOptions& o) { return !o.prior_seed && o.prior != "paper-b"; }
 };
 
 struct FireDetectionEnv {
@@ -118,6 +125,8 @@ struct FireDetectionEnv {
                       {fire_detection_paper_prior.begin(), fire_detection_paper_prior.end()});
     return fire_detection(params);
   }
+  /// Not known: the best values found stay a few percent below the bound.
+  static bool bound_is_tight(const EnvOptions&) { return false; }
 };
 
 /// Every environment, in the order of --help and of the bench grid.
@@ -154,6 +163,20 @@ auto with_environment(std::string_view name, const EnvOptions& o, F&& f) {
     return with_environment<I + 1>(name, o, std::forward<F>(f));
   } else {
     throw UsageError("unknown environment '" + std::string(name) + "'");
+  }
+}
+
+/// Whether the oracle's upper bound of environment `name` (docs/oracle.md) is its optimum: a
+/// policy has been shown to reach it, so that a solve may stop there (`Limits::optimum`).
+/// False for an unknown name.
+template <std::size_t I = 0>
+bool bound_is_tight(std::string_view name, const EnvOptions& o) {
+  using Env = std::tuple_element_t<I, Environments>;
+  if (name == Env::name) return Env::bound_is_tight(o);
+  if constexpr (I + 1 < std::tuple_size_v<Environments>) {
+    return bound_is_tight<I + 1>(name, o);
+  } else {
+    return false;
   }
 }
 

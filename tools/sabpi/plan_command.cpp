@@ -63,6 +63,7 @@ struct PlanOptions {
   std::string svg;       // the workspace with the policy's trajectories
   std::string svg_tree;  // the policy tree
   bool quiet = false;
+  bool bound_is_tight = false;  // the oracle bound is the optimum: stop there ("optimal")
 };
 
 // A ValidationError of SolverParams ("params.t_prop = ...: reason") in terms of the option
@@ -129,6 +130,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
   if (opt.seconds) limits.seconds = *opt.seconds;
   if (!opt.iterations && !opt.seconds) limits.seconds = default_seconds;
   limits.target_value = opt.target;
+  if (opt.bound_is_tight) limits.optimum = upper_bound;
   if (opt.max_nodes) limits.max_nodes = *opt.max_nodes;
   if (opt.max_megabytes)
     limits.max_bytes = *opt.max_megabytes > std::numeric_limits<std::size_t>::max() >> 20
@@ -209,6 +211,8 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     j["dt"] = opt.params.dt;
     j["nn_approximation"] = opt.params.nn_approximation;
     j["target"] = opt.target;
+    j["optimum"] = std::isnan(limits.optimum) ? nlohmann::ordered_json(nullptr)
+                                              : nlohmann::ordered_json(limits.optimum);
     j["iteration_limit"] = limits.iterations == std::numeric_limits<std::uint64_t>::max()
                                ? nlohmann::ordered_json(nullptr)
                                : nlohmann::ordered_json(limits.iterations);
@@ -358,7 +362,10 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                   "the Explore step's node may be up to 1 + this times farther than the nearest "
                   "(>= 0; 0: exact nearest neighbour)")
       ->default_str(number(defaults.nn_approximation));
-  cmd->add_option("--target", opt->target, "stop once the value reaches this")
+  cmd->add_option("--target", opt->target,
+                  "stop once the value reaches this; a built-in benchmark whose oracle bound is "
+                  "known to be reached (door-key, and fork and rock-sample with the paper's "
+                  "prior) also stops there, stop reason 'optimal'")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--evaluate", opt->evaluate,
@@ -427,6 +434,9 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
     if (file)
       return sabpi::with_problem(file->scenario,
                                  [&](auto problem) { return run_plan(std::move(problem), *opt); });
+    // Under `--acceptance trace` the bound's tightness is not known.
+    opt->bound_is_tight = opt->acceptance != "trace" &&
+                          sabpi::cli::bound_is_tight(opt->env, {opt->prior_seed, opt->prior});
     return sabpi::cli::with_environment(opt->env, {opt->prior_seed, opt->prior}, [&](auto problem) {
       if (opt->acceptance == "trace") problem.model.set_acceptance(sabpi::Acceptance::trace);
       return run_plan(std::move(problem), *opt);

@@ -80,6 +80,7 @@ class MctsPw {
   }
 
   SolveResult solve(const Limits& limits = {}, const ProgressCallback& progress = {}) {
+    limits.validate();
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -73,17 +73,34 @@ struct Limits {
   /// Stop once the value reaches this (within 1e-9, so 1.0 is reachable in floating point);
   /// values above 1 act as 1.
   double target_value = std::numeric_limits<double>::infinity();
+  /// The problem's optimum, where it is known (for example an upper bound that a policy has
+  /// been shown to reach): the solve stops once the value reaches it (within 1e-9), with
+  /// `StopReason::optimal`. NaN (the default): not known. Only a value proven reachable
+  /// belongs here; a mere upper bound would never be reached, and costs nothing either.
+  double optimum = std::numeric_limits<double>::quiet_NaN();
   std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
   std::size_t max_bytes = std::numeric_limits<std::size_t>::max();
   std::stop_token stop = {};  ///< a stop request from another thread
+
+  /// Throws a ValidationError naming the field (`limits.seconds`, ...) if a limit is NaN or
+  /// out of range. `solve` calls it.
+  void validate() const {
+    detail::require(!std::isnan(seconds), "limits.seconds", seconds, "must not be NaN");
+    detail::require(!std::isnan(target_value), "limits.target_value", target_value,
+                    "must not be NaN");
+    detail::require(std::isnan(optimum) || (optimum >= 0 && optimum <= 1), "limits.optimum",
+                    optimum, "must be a probability in [0, 1] (or NaN: not known)");
+  }
 };
 
-enum class StopReason { target, iterations, time, nodes, memory, stop_request, exhausted };
+enum class StopReason { target, optimal, iterations, time, nodes, memory, stop_request, exhausted };
 
 inline const char* to_string(StopReason r) {
   switch (r) {
     case StopReason::target:
       return "target";
+    case StopReason::optimal:
+      return "optimal";
     case StopReason::iterations:
       return "iterations";
     case StopReason::time:
@@ -109,11 +126,13 @@ inline std::chrono::steady_clock::time_point deadline_of(
 }
 
 /// The first limit reached before the next iteration of an anytime solve, if any, checked
-/// in the order target (the limit's, or 1), iterations, stop request, time, nodes, memory.
+/// in the order target (the limit's, or 1), optimum, iterations, stop request, time, nodes,
+/// memory.
 inline std::optional<StopReason> limit_reached(const Limits& limits, std::uint64_t done,
                                                double value, std::size_t nodes, std::size_t bytes,
                                                std::chrono::steady_clock::time_point deadline) {
   if (value >= std::min(limits.target_value, 1.0) - 1e-9) return StopReason::target;
+  if (value >= limits.optimum - 1e-9) return StopReason::optimal;  // false for NaN
   if (done >= limits.iterations) return StopReason::iterations;
   if (limits.stop.stop_requested()) return StopReason::stop_request;
   if (std::chrono::steady_clock::now() >= deadline) return StopReason::time;
@@ -268,6 +287,7 @@ class BeliefTreePlanner {
 
   /// Runs iterations until a limit is reached.
   SolveResult solve(const Limits& limits = {}, const ProgressCallback& progress = {}) {
+    limits.validate();
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
