@@ -50,8 +50,8 @@ TEST_SUITE("bandit") {
   TEST_CASE("UCB1 at the root with N = 10 and N(a1) = 9 and N(a2) = 1") {
     HandTree h;
     h.set_visits(10, 9, 1);
-    REQUIRE(h.tree.action(h.a1).q.value == Approx(0.5));
-    REQUIRE(h.tree.action(h.a2).q.value == Approx(0.44));
+    REQUIRE(h.tree.q(h.a1).value == Approx(0.5));
+    REQUIRE(h.tree.q(h.a2).value == Approx(0.44));
     // 2 ln 10 = 4.605170; sqrt(4.605170 / 9) = 0.715322; sqrt(4.605170) = 2.145966.
     // UCB(a1) = 0.5 + c 0.715322, UCB(a2) = 0.44 + c 2.145966; equal at
     // c* = 0.06 / (2.145966 - 0.715322) = 0.041939.
@@ -171,7 +171,7 @@ TEST_SUITE("bandit") {
       t.node(h.n3).value = {0.2, 0};
       t.backup(h.a2);
       t.backup(h.a1);
-      REQUIRE(t.action(h.a2).q.value == Approx(0.44));
+      REQUIRE(t.q(h.a2).value == Approx(0.44));
       h.set_visits(9, 9, 1);
       CHECK(ucb.select(t, h.root, 1.0, out) == 4);
       CHECK(t.node(h.root).visits == 10);

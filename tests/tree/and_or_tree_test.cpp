@@ -55,8 +55,8 @@ TEST_SUITE("tree") {
     HandTree<sabpi::ExpectationBackup> h;
     auto& t = h.tree;
     // Q(a1) = 1 * 0.5; Q(a2) = 0.3 * 1.0 + 0.7 * 0.2 = 0.44; V(root) = max(0, 0.5, 0.44).
-    CHECK(t.action(h.a1).q.value == Approx(0.5));
-    CHECK(t.action(h.a2).q.value == Approx(0.44));
+    CHECK(t.q(h.a1).value == Approx(0.5));
+    CHECK(t.q(h.a2).value == Approx(0.44));
     CHECK(t.value(h.root) == Approx(0.5));
     CHECK(t.node(h.root).best == h.a1);
 
@@ -67,8 +67,8 @@ TEST_SUITE("tree") {
       CHECK(h.n3 == 3);
       CHECK(t.node(h.root).parent == no_id);
       CHECK(t.node(h.n2).parent == h.a2);
-      CHECK(t.node(h.n2).weight == 0.3);
-      CHECK(t.node(h.root).weight == 1.0);
+      CHECK(t.weight(h.n2) == 0.3);
+      CHECK(t.weight(h.root) == 1.0);
       CHECK(t.action(h.a2).parent == h.root);
       CHECK(t.children(h.a2) == std::pair<NodeId, NodeId>{2, 4});
       CHECK(t.children(h.a1) == std::pair<NodeId, NodeId>{1, 2});
@@ -88,17 +88,17 @@ TEST_SUITE("tree") {
       t.backup(a3);
       CHECK(t.value(h.n3) == Approx(0.9));
       CHECK(t.node(h.n3).best == a3);
-      CHECK(t.action(h.a2).q.value == Approx(0.93));
+      CHECK(t.q(h.a2).value == Approx(0.93));
       CHECK(t.value(h.root) == Approx(0.93));
       CHECK(t.node(h.root).best == h.a2);
       // n2 (terminal 1.0) gets a worse action: Q = 0.4, n2 still stops, nothing above moves.
       const ActionId a4 = t.add_action(h.n2, 4);
       t.add_outcome(a4, 5, 1.0, {0.4, 0});
       t.backup(a4);
-      CHECK(t.action(a4).q.value == Approx(0.4));
+      CHECK(t.q(a4).value == Approx(0.4));
       CHECK(t.node(h.n2).best == no_id);
       CHECK(t.value(h.n2) == 1.0);
-      CHECK(t.action(h.a2).q.value == Approx(0.93));
+      CHECK(t.q(h.a2).value == Approx(0.93));
       // Two levels at once: n4 gets an action reaching 1.0, so V(n3) = 1 and Q(a2) = 1.
       const ActionId a5 = t.add_action(n4, 5);
       t.add_outcome(a5, 6, 0.25, {1.0, 0});
@@ -114,13 +114,13 @@ TEST_SUITE("tree") {
       HandTree<sabpi::ExpectationBackup> s(0.6);
       CHECK(s.tree.value(s.root) == Approx(0.6));
       CHECK(s.tree.node(s.root).best == no_id);
-      CHECK(s.tree.action(s.a1).q.value == Approx(0.5));  // Q kept even when not chosen
+      CHECK(s.tree.q(s.a1).value == Approx(0.5));  // Q kept even when not chosen
     }
 
     SUBCASE("a user tree whose best action gets worse: recomputed from all actions") {
       t.node(h.n1).value = {0.1, 0};
       t.backup(h.a1);
-      CHECK(t.action(h.a1).q.value == Approx(0.1));
+      CHECK(t.q(h.a1).value == Approx(0.1));
       CHECK(t.value(h.root) == Approx(0.44));  // max(0, 0.1, 0.44)
       CHECK(t.node(h.root).best == h.a2);
       t.node(h.n1).value = {0.0, 0};
@@ -156,15 +156,15 @@ TEST_SUITE("tree") {
     HandTree<sabpi::WorstCaseBackup> h;
     auto& t = h.tree;
     // Q(a2) = min(1.0, 0.2) = 0.2, weights ignored; V(root) = max(0, 0.5, 0.2) = 0.5.
-    CHECK(t.action(h.a2).q.value == Approx(0.2));
-    CHECK(t.action(h.a1).q.value == Approx(0.5));
+    CHECK(t.q(h.a2).value == Approx(0.2));
+    CHECK(t.q(h.a1).value == Approx(0.5));
     CHECK(t.value(h.root) == Approx(0.5));
     CHECK(t.node(h.root).best == h.a1);
     SUBCASE("deeper: n3 reaches 0.9, so Q(a2) = min(1.0, 0.9)") {
       const ActionId a3 = t.add_action(h.n3, 3);
       t.add_outcome(a3, 4, 1.0, {0.9, 0});
       t.backup(a3);
-      CHECK(t.action(h.a2).q.value == Approx(0.9));
+      CHECK(t.q(h.a2).value == Approx(0.9));
       CHECK(t.value(h.root) == Approx(0.9));
       CHECK(t.node(h.root).best == h.a2);
     }
@@ -176,12 +176,12 @@ TEST_SUITE("tree") {
       w.add_outcome(a, 2, 0.5, {0.5, -4});
       w.add_outcome(a, 3, 0.5, {0.7, -9});
       w.backup(a);
-      CHECK(w.action(a).q == Score{0.5, -4});
+      CHECK(w.q(a) == Score{0.5, -4});
       const ActionId b = w.add_action(r, 1);
       w.add_outcome(b, 4, 1.0, {0.3, 10});
       w.add_outcome(b, 5, 1.0, {0.5, -10});
       w.backup(b);
-      CHECK(w.action(b).q == Score{0.3, 10});
+      CHECK(w.q(b) == Score{0.3, 10});
       CHECK(w.node(r).best == a);
     }
   }
@@ -211,8 +211,8 @@ TEST_SUITE("tree") {
       add_far();
       add_near();
     }
-    CHECK(t.action(far).q.value == Approx(0.5));
-    CHECK(t.action(far).q.tie == Approx(-3.0));
+    CHECK(t.q(far).value == Approx(0.5));
+    CHECK(t.q(far).tie == Approx(-3.0));
     CHECK(t.node(r).best == near);
     CHECK(t.value(r) == Approx(0.5));
     CHECK(t.node(r).value.tie == Approx(-1.0));

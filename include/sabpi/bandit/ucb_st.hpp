@@ -4,7 +4,7 @@
 /// UCB for Strategy (policy-subtree) selection: Ho, Sunberg and Lahijanian, "Sampling-based
 /// reactive synthesis for nondeterministic hybrid systems" (SaBRS), Alg. 2 of the SaBPI
 /// paper. Each OR node is a multi-armed bandit over its actions; an action's arm value is
-/// its exact Q-value.
+/// its exact Q-value (`tree.q(a)`).
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +24,8 @@ namespace sabpi {
 /// N(n, a)) (an action never selected goes first, the newest first among those; equal
 /// scores go to the better tie-breaker of Q), N(n, a) += 1, and recurse into every outcome
 /// of that action. With c = 0 it follows the greedy
-/// (current best) policy. Works on any tree with `AndOrTree`'s node and action fields.
+/// (current best) policy. Works on any tree with `AndOrTree`'s node and action fields and its
+/// `q(a)`.
 ///
 /// `select` keeps, for each node with many actions, the ids of its actions in an array of
 /// its own, so that scoring them reads independent addresses instead of following the
@@ -113,7 +114,8 @@ class UcbSt {
           (c > 0 && act.visits > 0)
               ? (act.visits == 1 ? bonus_once : c * std::sqrt(2.0 * log_n / act.visits))
               : 0.0;
-      const Score score{act.q.value + bonus, act.q.tie};
+      const Score q = tree.q(a);
+      const Score score{q.value + bonus, q.tie};
       if (best == no_id || score.beats(best_score)) {
         best_score = score;
         best = a;
@@ -163,12 +165,16 @@ class UcbSt {
     std::reverse(ids.begin() + static_cast<std::ptrdiff_t>(old_size), ids.end());
     array_bytes_ += (ids.capacity() - old_capacity) * sizeof(ActionId);
     Chooser<Tree> pick(tree, node, c);
-    // Newest first, as the list; the prefetch distance hides the misses behind the scoring.
+    // Newest first, as the list; the prefetch distance hides the misses behind the scoring:
+    // the action `ahead` places on, and the first child (whose value is Q) of the action
+    // half as far on, which the first prefetch has brought in by then.
     constexpr std::size_t ahead = 8;
     const std::size_t m = ids.size();
     for (std::size_t i = m; i-- > 0;) {
 #if defined(__GNUC__)
       if (i >= ahead) __builtin_prefetch(&tree.action(ids[i - ahead]));
+      if (i >= ahead / 2)
+        __builtin_prefetch(&tree.node(tree.action(ids[i - ahead / 2]).first_child));
 #endif
       if (pick.consider(ids[i])) break;
     }

@@ -74,8 +74,7 @@ class MctsPw {
     stats_ = {};
     const State& x0 = problem_.start;
     const BeliefId b0 = problem_.model.initial_belief(x0);
-    tree_.add_root({x0, problem_.model.occupancy(x0), b0, 0},
-                   {problem_.model.accepted_mass(b0), 0.0});
+    tree_.add_root({x0, b0}, {problem_.model.accepted_mass(b0), 0.0});
     value_ = problem_.model.accepted_mass(b0);
   }
 
@@ -149,7 +148,7 @@ class MctsPw {
     const auto [first, last] = tree_.children(a);
     double u = rng_.uniform01();
     for (NodeId c = first; c + 1 < last; ++c) {
-      u -= tree_.node(c).weight;
+      u -= tree_.weight(c);
       if (u < 0) return c;
     }
     return last - 1;
@@ -162,21 +161,21 @@ class MctsPw {
         steps_for(sampler_.sample_duration(rng_, params_.t_prop), params_.dt);
     const BeliefNode<State> from = tree_.node(n).data;
     auto& model = problem_.model;
-    const auto [x, occupancy, observations, steps] =
+    const auto [x, occupancy, observations, steps, from_occupancy] =
         propagate(problem_.dynamics, model, from, u, max_steps, params_.dt, stats_);
     if (steps == 0) return no_id;
     ++stats_.expansions;
     BeliefId b = from.belief;
-    if (occupancy != from.occupancy) b = model.after_letter(b, occupancy);
+    if (occupancy != from_occupancy) b = model.after_letter(b, occupancy);
     const ActionId a = tree_.add_action(n, {u, steps});
     reward_sum_.push_back(0.0);
     if (observations != 0) {
       model.after_observations(b, observations, outcomes_);
       for (const auto& o : outcomes_)
-        tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit}, o.probability,
-                          {model.accepted_mass(o.belief), 0.0});
+        tree_.add_outcome(a, {x, o.belief}, o.probability, {model.accepted_mass(o.belief), 0.0},
+                          o.code | observed_bit);
     } else {
-      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, {model.accepted_mass(b), 0.0});
+      tree_.add_outcome(a, {x, b}, 1.0, {model.accepted_mass(b), 0.0});
     }
     return a;
   }
@@ -188,11 +187,11 @@ class MctsPw {
       const Control u = sampler_.sample_control(rng_);
       const std::uint32_t max_steps =
           steps_for(sampler_.sample_duration(rng_, params_.t_prop), params_.dt);
-      const auto [x, occupancy, observations, steps] =
+      const auto [x, occupancy, observations, steps, from_occupancy] =
           propagate(problem_.dynamics, model, at, u, max_steps, params_.dt, stats_);
       if (steps == 0) continue;
       BeliefId b = at.belief;
-      if (occupancy != at.occupancy) b = model.after_letter(b, occupancy);
+      if (occupancy != from_occupancy) b = model.after_letter(b, occupancy);
       if (observations != 0) {
         model.after_observations(b, observations, outcomes_);
         double r = rng_.uniform01();
@@ -205,7 +204,7 @@ class MctsPw {
           }
         }
       }
-      at = {x, occupancy, b, 0};
+      at = {x, b};
     }
     return model.accepted_mass(at.belief);
   }

@@ -13,6 +13,7 @@
 #include "sabpi/concepts/concepts.hpp"
 #include "sabpi/random/rng.hpp"
 #include "sabpi/spatial/spatial_index.hpp"
+#include "sabpi/tree/chunked_vector.hpp"
 
 namespace sabpi {
 
@@ -158,7 +159,7 @@ class RrtExpander {
     const auto [it, fresh] =
         tree_of_.try_emplace(tree_key(s, branch), static_cast<std::uint32_t>(trees_.size()));
     if (fresh) {
-      trees_.push_back({Index(metric_, index_params_), s});
+      trees_.emplace_back(Tree{Index(metric_, index_params_), s});
       Branch& b = branch_slot(branch);
       b.trees.push_back(it->second);
       if (b.active) {
@@ -188,7 +189,7 @@ class RrtExpander {
         (active_modes_.capacity() + active_trees_.capacity() + active_branches_.capacity()) *
             sizeof(std::uint32_t);
     for (const Mode& m : modes_) bytes += m.index.memory_bytes();
-    for (const Tree& t : trees_) bytes += t.index.memory_bytes();
+    for (std::size_t t = 0; t < trees_.size(); ++t) bytes += trees_[t].index.memory_bytes();
     for (const auto& [id, b] : branches_) bytes += b.trees.capacity() * sizeof(std::uint32_t);
     constexpr std::size_t map_entry = 4 * sizeof(void*);  // about, for a hash map's node
     return bytes + (slot_of_mode_.size() + tree_of_.size()) * map_entry +
@@ -250,7 +251,7 @@ class RrtExpander {
   SpatialIndexParams index_params_;
   std::vector<Mode> modes_;
   std::unordered_map<std::uint32_t, std::uint32_t> slot_of_mode_;
-  std::vector<Tree> trees_;
+  ChunkedVector<Tree, 8> trees_;  ///< never reallocated: no doubling slack over 10^4 trees
   std::unordered_map<std::uint64_t, std::uint32_t> tree_of_;
   std::unordered_map<std::uint32_t, Branch> branches_;
   std::vector<std::uint32_t> active_modes_;

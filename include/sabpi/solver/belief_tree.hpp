@@ -36,12 +36,16 @@ struct Statistics {
 
 /// Node and action payloads of the belief tree. Vectors are stored `Packed` (without
 /// Eigen's alignment padding): a tree holds millions of them.
+/// A node holds its state and belief only: its occupied regions are the model's
+/// `occupancy(x)`, recomputed where needed (once per propagation, against one per integration
+/// step), and its observation outcome is the tree's label of it (`AndOrTree::label`): the
+/// outcome code with bit 31 (`observed_bit`) set when it is an observation's outcome, 0 when it
+/// observed nothing, which most nodes do, so the tree stores no label for them. 48 bytes for
+/// Rock-Sample's 5-D state where the two fields took 64.
 template <class State>
 struct BeliefNode {
   Packed<State> x;
-  RegionMask occupancy;
   BeliefId belief;
-  std::uint32_t outcome;  ///< observation outcome code; bit 31 set when observed
 };
 
 template <class Control>
@@ -65,6 +69,7 @@ struct Propagated {
   RegionMask occupancy;
   RegionMask observations;  ///< observation regions entered with their memory bit 0
   std::uint32_t steps;
+  RegionMask from_occupancy;  ///< the regions occupied where it started
 };
 
 /// \brief Holds u from `from` for up to `max_steps` steps of dt, stopping at the first
@@ -76,7 +81,8 @@ Propagated<typename D::State> propagate(const D& dynamics, const M& model,
                                         const typename D::Control& u, std::uint32_t max_steps,
                                         double dt, Statistics& stats) {
   using State = typename D::State;
-  Propagated<State> out{from.x, from.occupancy, 0, 0};
+  const RegionMask from_occupancy = model.occupancy(from.x);
+  Propagated<State> out{from.x, from_occupancy, 0, 0, from_occupancy};
   for (std::uint32_t i = 1; i <= max_steps; ++i) {
     const State next = dynamics.step(out.x, u, dt);
     ++stats.integration_steps;
@@ -93,7 +99,7 @@ Propagated<typename D::State> propagate(const D& dynamics, const M& model,
     out.steps = i;
     out.occupancy = model.occupancy(out.x);
     out.observations = model.pending_observations(out.x, from.belief);
-    if (out.occupancy != from.occupancy || out.observations != 0) break;  // a guard
+    if (out.occupancy != from_occupancy || out.observations != 0) break;  // a guard
   }
   if (out.steps == 0) ++stats.zero_length;
   return out;
@@ -112,12 +118,13 @@ auto extract_policy(const Tree& tree, const M& model, const State& start, double
     const BeliefView view = model.belief(tn.data.belief);
     typename Policy<State, Control>::Node pn;
     pn.x = tn.data.x;
-    pn.probability = tn.weight;
+    pn.probability = tree.weight(id);
     pn.accepted = view.accepted;
     pn.trapped = view.trapped;
     pn.memory = view.memory;
-    pn.observed = (tn.data.outcome & observed_bit) != 0;
-    pn.outcome = tn.data.outcome & ~observed_bit;
+    const std::uint32_t label = tree.label(id);
+    pn.observed = (label & observed_bit) != 0;
+    pn.outcome = label & ~observed_bit;
     pn.belief_offset = static_cast<std::uint32_t>(out.beliefs().size());
     pn.belief_count = static_cast<std::uint32_t>(view.entries.size());
     out.beliefs().insert(out.beliefs().end(), view.entries.begin(), view.entries.end());

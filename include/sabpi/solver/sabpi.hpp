@@ -267,7 +267,7 @@ class BeliefTreePlanner {
     const BeliefId b0 = problem_.model.initial_belief(x0);
     mode_of_.clear();
     const RegionMask occ0 = problem_.model.occupancy(x0);
-    tree_.add_root({x0, occ0, b0, 0}, Semantics::leaf(problem_.model, b0));
+    tree_.add_root({x0, b0}, Semantics::leaf(problem_.model, b0));
     expander_.reset();
     branch_of_.assign(1, 0);  // the root is the first branch
     witnesses_.clear();
@@ -372,7 +372,7 @@ class BeliefTreePlanner {
       for (NodeId n : subtree_)
         if (expandable(n)) {
           const auto& d = tree_.node(n).data;
-          const std::uint32_t m = mode(d.belief, d.occupancy);
+          const std::uint32_t m = mode(d.belief, problem_.model.occupancy(d.x));
           expander_.activate(m);
           if constexpr (BranchAwareExpander<E, D>) {
             // The whole branch grows, not just the chain UCB-ST chose in it; a branch whose
@@ -465,13 +465,13 @@ class BeliefTreePlanner {
   ActionId extend(NodeId n, const Control& u, std::uint32_t max_steps, bool local) {
     const BeliefNode<State> from = tree_.node(n).data;
     auto& model = problem_.model;
-    const auto [x, occupancy, observations, steps] =
+    const auto [x, occupancy, observations, steps, from_occupancy] =
         propagate(problem_.dynamics, model, from, u, max_steps, params_.dt, stats_);
     if (steps == 0) return no_id;
     ++stats_.expansions;
 
     BeliefId b = from.belief;
-    if (occupancy != from.occupancy) b = model.after_letter(b, occupancy);  // DFA, then Z
+    if (occupancy != from_occupancy) b = model.after_letter(b, occupancy);  // DFA, then Z
     const ActionId a = tree_.add_action(n, {u, steps});
     // Creating an arm is its first pull: its exact Q is known at once. Without this every
     // iteration's thousand new arms would each demand a selection first, and UCB-ST would
@@ -482,10 +482,10 @@ class BeliefTreePlanner {
     if (observations != 0) {
       model.after_observations(b, observations, outcomes_);
       for (const auto& o : outcomes_)
-        tree_.add_outcome(a, {x, occupancy, o.belief, o.code | observed_bit}, o.probability,
-                          Semantics::leaf(model, o.belief));
+        tree_.add_outcome(a, {x, o.belief}, o.probability, Semantics::leaf(model, o.belief),
+                          o.code | observed_bit);
     } else {
-      tree_.add_outcome(a, {x, occupancy, b, 0}, 1.0, Semantics::leaf(model, b));
+      tree_.add_outcome(a, {x, b}, 1.0, Semantics::leaf(model, b));
     }
     tree_.backup(a);
     if constexpr (Selection::bandit) {
@@ -518,7 +518,7 @@ class BeliefTreePlanner {
   /// The mode of node n.
   std::uint32_t mode_of(NodeId n) {
     const auto& d = tree_.node(n).data;
-    return mode(d.belief, d.occupancy);
+    return mode(d.belief, problem_.model.occupancy(d.x));
   }
 
   /// A witness of mode m: a node of m whose best action leads to more success than it holds

@@ -280,7 +280,10 @@ class SpatialIndex {
       release_if_large(trees_[t]);
     }
     target.entries.insert(target.entries.end(), buffer_.begin(), buffer_.end());
-    buffer_.clear();
+    // The buffer gives its room back: a planner holds thousands of small indices (one per
+    // branch of its tree), most of which would keep room for `buffer_size` points they do not
+    // fill again for a long time (4 B per tree node at 10^6 Rock-Sample nodes).
+    std::vector<Entry>().swap(buffer_);
     num_trees_ = first + 1;
     build_tree(target);
   }
@@ -301,10 +304,9 @@ class SpatialIndex {
     tree.nodes.clear();
     const auto n = static_cast<std::uint32_t>(tree.entries.size());
     build_node(tree, 0, n, tight_box(tree.entries.data(), tree.entries.data() + n));
-    // A large tree gives back what the doubling over-allocated (up to half its nodes' memory);
-    // the copy costs a fraction of the build.
-    if (tree.nodes.size() > 1024 &&
-        tree.nodes.capacity() > tree.nodes.size() + tree.nodes.size() / 4)
+    // A tree gives back what the doubling (or a larger tree before it in this slot)
+    // over-allocated, up to half its nodes' memory; the copy costs a fraction of the build.
+    if (tree.nodes.capacity() > tree.nodes.size() + tree.nodes.size() / 8)
       tree.nodes.shrink_to_fit();
   }
 
