@@ -27,6 +27,7 @@ if(NOT SABPI_MONA_EXECUTABLE)
 endif()
 
 set(_special_folders package quality compile_fail static fuzz memcheck)
+set(_tool_components cli bench_cli)
 file(GLOB _children LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(_dir IN LISTS _children)
   if(NOT IS_DIRECTORY "${_dir}")
@@ -34,6 +35,12 @@ foreach(_dir IN LISTS _children)
   endif()
   get_filename_component(_component "${_dir}" NAME)
   if(_component IN_LIST _special_folders)
+    continue()
+  endif()
+  # tests/cli and tests/bench_cli test the tool through its process: a tree without the tool
+  # (the sanitizer build) would only compile them (the library parts they touch, the JSON and
+  # CSV readers, are fuzzed under the sanitizers: tests/fuzz).
+  if(NOT SABPI_BUILD_TOOLS AND _component IN_LIST _tool_components)
     continue()
   endif()
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS "${_dir}/*_test.cpp")

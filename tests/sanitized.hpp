@@ -6,6 +6,7 @@
 /// seeds checks the first few there: the repetitions are for the statistics, which the Release
 /// build checks, while every code path still runs under the sanitizers.
 
+#include <cstddef>
 #include <cstdint>
 
 namespace sabpi::test {
@@ -20,5 +21,10 @@ inline constexpr bool sanitized = false;
 constexpr std::uint64_t seeds_to_check(std::uint64_t all, std::uint64_t few) {
   return sanitized ? few : all;
 }
+
+/// Monte-Carlo executions per soundness check: 20000 in the Release build, 2000 under the
+/// sanitizers (where each runs about ten times slower; the 4-standard-error check holds at
+/// either count, only less tightly).
+inline constexpr std::size_t monte_carlo_runs = sanitized ? 2000 : 20000;
 
 }  // namespace sabpi::test

@@ -63,9 +63,10 @@ sabpi::MonteCarloResult monte_carlo(const Solver& solver, std::size_t runs, std:
 template <class Solver>
 void check_sound(const Solver& solver, std::uint64_t mc_seed) {
   const double v = solver.value();
-  const auto mc = monte_carlo(solver, 20000, mc_seed);
+  const auto mc = monte_carlo(solver, sabpi::test::monte_carlo_runs, mc_seed);
   CHECK(mc.mismatches == 0);
-  CHECK(std::abs(v - mc.success_rate) <= 4 * std::max(mc.standard_error, 1.0 / 20000));
+  CHECK(std::abs(v - mc.success_rate) <=
+        4 * std::max(mc.standard_error, 1.0 / sabpi::test::monte_carlo_runs));
 }
 
 Eigen::Vector4d car(double x, double y, double theta = 0, double v = 0) {

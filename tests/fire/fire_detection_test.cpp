@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../sanitized.hpp"
 #include "sabpi/benchmarks/fire_detection.hpp"
 #include "sabpi/evaluation/monte_carlo.hpp"
 #include "sabpi/solver/sabpi.hpp"
@@ -184,7 +185,8 @@ TEST_SUITE("benchmarks") {
   }
 
   TEST_CASE("Fire Detection solved values agree with Monte-Carlo within 4 standard errors") {
-    // 20000 runs; |value - success rate| <= 4 standard errors, and no run leaves the policy.
+    // 20000 runs (2000 under the sanitizers); |value - success rate| <= 4 standard errors, and
+    // no run leaves the policy.
     auto check = [](sabpi::Problem<FireDetectionDynamics, FireModel> problem, std::uint64_t seed,
                     std::uint64_t iterations) {
       CAPTURE(seed);
@@ -193,14 +195,16 @@ TEST_SUITE("benchmarks") {
       limits.iterations = iterations;
       solver.solve(limits);
       const double v = solver.value();
-      const auto mc = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model,
-                                             solver.policy(), 20000, sabpi::Rng(300 + seed));
+      const auto mc =
+          sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model, solver.policy(),
+                                 sabpi::test::monte_carlo_runs, sabpi::Rng(300 + seed));
       MESSAGE("seed " << seed << ": value " << v << ", Monte-Carlo " << mc.success_rate
                       << ", branch points " << solver.policy().num_branch_points());
       CHECK(v >= 0.0);
       CHECK(v <= 1.0);
       CHECK(mc.mismatches == 0);
-      CHECK(std::abs(v - mc.success_rate) <= 4 * std::max(mc.standard_error, 1.0 / 20000));
+      CHECK(std::abs(v - mc.success_rate) <=
+            4 * std::max(mc.standard_error, 1.0 / sabpi::test::monte_carlo_runs));
       return v;
     };
     SUBCASE("from the documented start, balanced prior") {

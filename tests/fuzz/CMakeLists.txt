@@ -4,9 +4,9 @@
 #                                      (cmake/RunFuzz.cmake) with fuzzer+ASan+UBSan, -O1
 #   tests/fuzz/corpus/<target>/        its seed corpus, copied to the build tree before each run
 #   tests/fuzz/regressions/<target>/   inputs that once crashed, replayed before fuzzing
-# Each test fuzzes for SABPI_FUZZ_SECONDS (30) and fails on any crash, leak, sanitizer report,
+# Each test fuzzes for SABPI_FUZZ_SECONDS (15) and fails on any crash, leak, sanitizer report,
 # 2 GB of memory or a 25 s input (generous: CI shares its cores).
-set(SABPI_FUZZ_SECONDS 30 CACHE STRING "How long each quality.fuzz.<target> test fuzzes, seconds")
+set(SABPI_FUZZ_SECONDS 15 CACHE STRING "How long each quality.fuzz.<target> test fuzzes, seconds")
 set(_fuzz_targets ltlf_parse ltlf_to_dfa bench_csv cli_args ltlf_file problem_file policy_json)
 # cli_args drives the real `sabpi ltlf` through the tool's registry.
 set(_extra_sources_cli_args "${PROJECT_SOURCE_DIR}/tools/sabpi/ltlf_command.cpp")

@@ -95,10 +95,11 @@ TEST_SUITE("solver") {
         DoorKeySolver solver(sabpi::door_key({.key_prior = {0.5, 0.3, 0.2}}), {.seed = seed});
         solver.solve({.iterations = 15});
         const double v = solver.value();
-        const auto mc = monte_carlo(solver, 20000, 100 + seed);
+        const auto mc = monte_carlo(solver, sabpi::test::monte_carlo_runs, 100 + seed);
         CHECK(v <= 1.0);
         CHECK(mc.mismatches == 0);
-        CHECK(std::abs(v - mc.success_rate) <= 4 * std::max(mc.standard_error, 1.0 / 20000));
+        CHECK(std::abs(v - mc.success_rate) <=
+              4 * std::max(mc.standard_error, 1.0 / sabpi::test::monte_carlo_runs));
       }
     }
     SUBCASE("two exits, imperfect observations") {
@@ -107,10 +108,11 @@ TEST_SUITE("solver") {
         sabpi::SaBPI<Robot, ForkModel> solver(mini_fork(), {.seed = seed});
         solver.solve({.iterations = 40});
         const double v = solver.value();
-        const auto mc = monte_carlo(solver, 20000, 200 + seed);
+        const auto mc = monte_carlo(solver, sabpi::test::monte_carlo_runs, 200 + seed);
         CHECK(v <= fork_optimum + 1e-9);
         CHECK(mc.mismatches == 0);
-        CHECK(std::abs(v - mc.success_rate) <= 4 * std::max(mc.standard_error, 1.0 / 20000));
+        CHECK(std::abs(v - mc.success_rate) <=
+              4 * std::max(mc.standard_error, 1.0 / sabpi::test::monte_carlo_runs));
       }
     }
   }
@@ -147,11 +149,11 @@ TEST_SUITE("solver") {
                  sabpi::EstExpander<sabpi::DoorKeyDynamics>>
         solver(sabpi::door_key(), {.seed = 1});
     solver.solve({.iterations = 300, .target_value = 1.0});
-    const auto mc = monte_carlo(solver, 20000, 77);
+    const auto mc = monte_carlo(solver, sabpi::test::monte_carlo_runs, 77);
     CHECK(solver.value() > 0.0);
     CHECK(mc.mismatches == 0);
     CHECK(std::abs(solver.value() - mc.success_rate) <=
-          4 * std::max(mc.standard_error, 1.0 / 20000));
+          4 * std::max(mc.standard_error, 1.0 / sabpi::test::monte_carlo_runs));
   }
 
   TEST_CASE("limits stop the search with the best policy so far") {
