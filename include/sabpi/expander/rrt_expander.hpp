@@ -110,6 +110,7 @@ class RrtExpander {
     active_trees_.clear();
     active_branches_.clear();
     size_ = 0;
+    branch_bytes_ = 0;
   }
 
   /// Deactivates every mode and branch (a new subtree is selected).
@@ -161,13 +162,18 @@ class RrtExpander {
     if (fresh) {
       trees_.emplace_back(Tree{Index(metric_, index_params_), s});
       Branch& b = branch_slot(branch);
+      const std::size_t capacity = b.trees.capacity();
       b.trees.push_back(it->second);
+      branch_bytes_ += (b.trees.capacity() - capacity) * sizeof(std::uint32_t);
       if (b.active) {
         active_trees_.push_back(it->second);
         activate_slot(s);
       }
     }
-    trees_[it->second].index.insert(compact(x), id);
+    Index& index = trees_[it->second].index;
+    const std::size_t before = index.memory_bytes();
+    index.insert(compact(x), id);
+    branch_bytes_ += index.memory_bytes() - before;  // modulo 2^64: exact when it shrinks too
   }
 
   /// Part of the `Expander` contract; the branch trees make it unnecessary here.
@@ -182,15 +188,16 @@ class RrtExpander {
   /// Number of (mode, branch) trees.
   std::size_t num_branch_trees() const { return trees_.size(); }
 
-  /// Bytes held by the indices and their maps.
+  /// Bytes held by the indices and their maps. O(modes): the branch trees' share (10^5 of
+  /// them in a large tree, which a sum would visit at every time-limit check and make the
+  /// last iteration of a long solve overrun its deadline) is kept up to date as they grow.
   std::size_t memory_bytes() const {
     std::size_t bytes =
         modes_.capacity() * sizeof(Mode) + trees_.capacity() * sizeof(Tree) +
         (active_modes_.capacity() + active_trees_.capacity() + active_branches_.capacity()) *
-            sizeof(std::uint32_t);
+            sizeof(std::uint32_t) +
+        branch_bytes_;
     for (const Mode& m : modes_) bytes += m.index.memory_bytes();
-    for (std::size_t t = 0; t < trees_.size(); ++t) bytes += trees_[t].index.memory_bytes();
-    for (const auto& [id, b] : branches_) bytes += b.trees.capacity() * sizeof(std::uint32_t);
     constexpr std::size_t map_entry = 4 * sizeof(void*);  // about, for a hash map's node
     return bytes + (slot_of_mode_.size() + tree_of_.size()) * map_entry +
            branches_.size() * (map_entry + sizeof(Branch));
@@ -258,6 +265,7 @@ class RrtExpander {
   std::vector<std::uint32_t> active_trees_;
   std::vector<std::uint32_t> active_branches_;
   std::size_t size_ = 0;
+  std::size_t branch_bytes_ = 0;  ///< the branch trees' indices and the branches' tree lists
   bool last_local_ = false;
 };
 
