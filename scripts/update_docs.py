@@ -217,17 +217,16 @@ def main():
             else:
                 tail = [stamp] if kind == "measured" else []
                 edits.append((j + 1, end, new, tail))
+        rewritten = 0
         if not a.only or a.only == "output":
             rows, rewritten = usage_rows(lines, rel, bindir, a.update, failures)
             checked += rows
             updated += rewritten
-            if rewritten:
-                edits.append(None)
-        for start, end, new, tail in reversed([e for e in edits if e]):
+        for start, end, new, tail in reversed(edits):
             # Keep the closing fence; the measured stamp is the line after it.
             lines[start:end] = new + ["```"] + tail
             updated += 1
-        if edits:
+        if edits or rewritten:
             path.write_text("\n".join(lines))
     for f in failures:
         print(f, file=sys.stderr)

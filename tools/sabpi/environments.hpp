@@ -169,15 +169,10 @@ auto with_environment(std::string_view name, const EnvOptions& o, F&& f) {
 /// Whether the oracle's upper bound of environment `name` (docs/oracle.md) is its optimum: a
 /// policy has been shown to reach it, so that a solve may stop there (`Limits::optimum`).
 /// False for an unknown name.
-template <std::size_t I = 0>
-bool bound_is_tight(std::string_view name, const EnvOptions& o) {
-  using Env = std::tuple_element_t<I, Environments>;
-  if (name == Env::name) return Env::bound_is_tight(o);
-  if constexpr (I + 1 < std::tuple_size_v<Environments>) {
-    return bound_is_tight<I + 1>(name, o);
-  } else {
-    return false;
-  }
+inline bool bound_is_tight(std::string_view name, const EnvOptions& o) {
+  return std::apply(
+      [&](auto... env) { return ((name == env.name && env.bound_is_tight(o)) || ...); },
+      Environments{});
 }
 
 /// The algorithms, in the order of --help and of the bench grid.
