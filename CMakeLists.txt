@@ -28,6 +28,23 @@ cmake_dependent_option(SABPI_COMPILE_TESTS
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# The Python module (python/, docs/python.md): on by default at top level when Python's headers
+# and pybind11 are found. Debian's /usr/bin/python3 unless Python_EXECUTABLE is given: Debian's
+# numpy, pytest and matplotlib are installed for it, not for a pyenv or venv python3 on PATH.
+set(_sabpi_python_default OFF)
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(_sabpi_python_default ON)
+  endif()
+endif()
+option(SABPI_BUILD_PYTHON "Build the Python module sabpi into <build>/python (needs pybind11)"
+       ${_sabpi_python_default})
+
 # --- the library: headers only, Eigen its one usage requirement -------------------------------
 file(GLOB_RECURSE sabpi_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/sabpi/*.hpp")
 
@@ -50,7 +67,8 @@ if(NOT PROJECT_IS_TOP_LEVEL)
 endif()
 
 # --- everything else ----------------------------------------------------------------------------
-if(SABPI_BUILD_TESTS OR SABPI_BUILD_EXAMPLES OR SABPI_BUILD_BENCH OR SABPI_BUILD_TOOLS)
+if(SABPI_BUILD_TESTS OR SABPI_BUILD_EXAMPLES OR SABPI_BUILD_BENCH OR SABPI_BUILD_TOOLS
+   OR SABPI_BUILD_PYTHON)
   include(cmake/SabpiTargets.cmake)
 endif()
 if(SABPI_BUILD_TESTS OR SABPI_BUILD_EXAMPLES)
@@ -59,8 +77,14 @@ endif()
 if(PROJECT_IS_TOP_LEVEL)
   include(cmake/SabpiDocs.cmake)  # the `docs` target: the API reference, by Doxygen
 endif()
+if(SABPI_BUILD_TOOLS OR SABPI_BUILD_PYTHON)
+  add_subdirectory(tools/solvers)  # every solver on every problem type, compiled once
+endif()
 if(SABPI_BUILD_TOOLS)
   add_subdirectory(tools)
+endif()
+if(SABPI_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(SABPI_BUILD_TESTS)
   add_subdirectory(tests)

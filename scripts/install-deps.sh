@@ -15,6 +15,8 @@ packages=(
   zlib1g-dev                          # tests: decodes those PNGs (tests/render)
   valgrind                            # tests: the CLI under memcheck
   doxygen                             # the API reference (docs target)
+  pybind11-dev python3-dev            # the Python module (python/, docs/python.md)
+  python3-numpy python3-pytest python3-matplotlib  # its arrays, its tests, its example's plot
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libompl-dev libnanoflann-dev)

@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: MIT
 # The command-line tool: every tools/sabpi/*.cpp is compiled into <build>/bin/sabpi. A file adds a
-# subcommand by registering it (tools/sabpi/command_registry.hpp); nothing here changes.
+# subcommand by registering it (tools/sabpi/command_registry.hpp); nothing here changes. The
+# solvers come compiled from tools/solvers (shared with the Python module).
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sabpi/*.cpp")
 add_executable(sabpi ${_sources})
-target_link_libraries(sabpi PRIVATE sabpi::sabpi sabpi_warnings CLI11::CLI11
+target_link_libraries(sabpi PRIVATE sabpi::sabpi sabpi_solvers sabpi_warnings CLI11::CLI11
                                     nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(sabpi PRIVATE "SABPI_VERSION=\"${PROJECT_VERSION}\"")
 set_target_properties(sabpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${SABPI_BIN_DIR}")

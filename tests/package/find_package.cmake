@@ -7,7 +7,8 @@ set(_prefix "${WORK_DIR}/prefix")
 # CMAKE_INSTALL_PREFIX on purpose: the installed package files must be relocatable.
 sabpi_run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/sabpi-build" ${GENERATOR_ARGS}
     -DSABPI_BUILD_TESTS=OFF -DSABPI_BUILD_BENCH=OFF -DSABPI_BUILD_EXAMPLES=OFF
-    -DSABPI_BUILD_TOOLS=OFF "-DCMAKE_INSTALL_PREFIX=${WORK_DIR}/not-the-prefix")
+    -DSABPI_BUILD_TOOLS=OFF -DSABPI_BUILD_PYTHON=OFF
+    "-DCMAKE_INSTALL_PREFIX=${WORK_DIR}/not-the-prefix")
 sabpi_run("${CMAKE_COMMAND}" --install "${WORK_DIR}/sabpi-build" --prefix "${_prefix}")
 foreach(_file include/sabpi/sabpi.hpp include/sabpi/concepts/concepts.hpp
               share/cmake/sabpi/sabpiConfig.cmake share/cmake/sabpi/sabpiConfigVersion.cmake

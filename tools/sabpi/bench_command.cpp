@@ -29,10 +29,10 @@
 #include <utility>
 #include <vector>
 
-#include <sabpi/oracle/upper_bound.hpp>
 #include <sabpi/random/rng.hpp>
 #include <sabpi/solver/sabpi.hpp>
 
+#include "../solvers/any_solver.hpp"
 #include "atomic_file.hpp"
 #include "bench_files.hpp"
 #include "command_registry.hpp"
@@ -226,21 +226,29 @@ struct RunResult {
   std::vector<std::pair<double, double>> trace;  // (seconds, value)
 };
 
-template <class Solver, class D, class M>
-RunResult solve_with(sabpi::Problem<D, M> problem, const sabpi::SolverParams& params,
-                     const sabpi::Limits& limits, RunProgress& progress) {
-  Solver solver(std::move(problem), params);
+// The problem of a grid run's environment: a problem file loaded by --problems (its prior is
+// the file's), else the built-in benchmark with the trial's prior.
+std::shared_ptr<const sabpi::solvers::AnyProblem> grid_problem(const std::string& env,
+                                                               std::uint64_t prior_seed) {
+  if (const auto* file = sabpi::cli::BenchProblems::instance().find(env))
+    return sabpi::solvers::make_problem(*file);
+  return sabpi::solvers::make_benchmark(env, "", prior_seed);
+}
+
+RunResult run_one(const GridRun& run, std::uint64_t prior_seed, const sabpi::SolverParams& params,
+                  const sabpi::Limits& limits, RunProgress& progress) {
+  const auto solver = grid_problem(run.env, prior_seed)->make_solver(run.algorithm, params);
   RunResult r;
-  double best = solver.value();
+  double best = solver->value();
   r.trace.emplace_back(0.0, best);
-  const sabpi::SolveResult result = solver.solve(limits, [&](const sabpi::Progress& p) {
+  const sabpi::SolveResult result = solver->solve(limits, [&](const sabpi::Progress& p) {
     if (p.value > best) {
       best = p.value;
       r.trace.emplace_back(p.seconds, p.value);
     }
     progress.update(p.value, p.seconds);
   });
-  r.value = solver.value();
+  r.value = solver->value();
   r.iterations = result.statistics.iterations;
   r.nodes = result.statistics.nodes;
   r.seconds = result.seconds;
@@ -248,27 +256,8 @@ RunResult solve_with(sabpi::Problem<D, M> problem, const sabpi::SolverParams& pa
   return r;
 }
 
-RunResult run_one(const GridRun& run, std::uint64_t prior_seed, const sabpi::SolverParams& params,
-                  const sabpi::Limits& limits, RunProgress& progress) {
-  const auto solve = [&](auto problem) {
-    using P = decltype(problem);
-    using D = typename P::DynamicsType;
-    using M = typename P::ModelType;
-    return sabpi::cli::with_solver_type<D, M>(run.algorithm, [&](auto solver) {
-      return solve_with<typename decltype(solver)::type>(std::move(problem), params, limits,
-                                                         progress);
-    });
-  };
-  if (const auto* file = sabpi::cli::BenchProblems::instance().find(run.env))
-    return sabpi::with_problem(file->scenario, solve);  // its prior is the file's
-  return sabpi::cli::with_environment(run.env, {prior_seed, {}}, solve);
-}
-
 double oracle_bound(const std::string& env, std::uint64_t prior_seed) {
-  const auto bound = [](auto problem) { return sabpi::oracle_upper_bound(problem).value; };
-  if (const auto* file = sabpi::cli::BenchProblems::instance().find(env))
-    return sabpi::with_problem(file->scenario, bound);
-  return sabpi::cli::with_environment(env, {prior_seed, {}}, bound);
+  return grid_problem(env, prior_seed)->oracle_upper_bound();
 }
 
 int run_grid(const BenchOptions& opt) {

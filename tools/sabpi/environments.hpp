@@ -54,7 +54,15 @@ struct EnvOptions {
   std::optional<std::uint64_t> prior_seed;
   /// "paper", "paper-b" (Rock-Sample's second prior) or empty: the paper's fixed prior.
   std::string prior;
+  /// How accepting automaton states are read (docs/semantics.md); `apply_acceptance` sets it.
+  Acceptance acceptance = Acceptance::absorbing;
 };
+
+/// Applies `o.acceptance` to a problem built from `o`.
+template <class P>
+void apply_acceptance(P& problem, const EnvOptions& o) {
+  if (o.acceptance != Acceptance::absorbing) problem.model.set_acceptance(o.acceptance);
+}
 
 /// The minimal DFA of a benchmark's LTLf task.
 inline ExplicitDfa benchmark_task(const char* formula) {

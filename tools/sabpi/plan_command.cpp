@@ -24,12 +24,8 @@
 
 #include <nlohmann/json.hpp>
 #include <sabpi/core/validation.hpp>
-#include <sabpi/evaluation/monte_carlo.hpp>
-#include <sabpi/io/policy_json.hpp>
-#include <sabpi/oracle/upper_bound.hpp>
-#include <sabpi/random/rng.hpp>
-#include <sabpi/solver/sabpi.hpp>
 
+#include "../solvers/any_solver.hpp"
 #include "atomic_file.hpp"
 #include "command_registry.hpp"
 #include "environments.hpp"
@@ -63,7 +59,6 @@ struct PlanOptions {
   std::string svg;       // the workspace with the policy's trajectories
   std::string svg_tree;  // the policy tree
   bool quiet = false;
-  bool bound_is_tight = false;  // the oracle bound is the optimum: stop there ("optimal")
 };
 
 // A ValidationError of SolverParams ("params.t_prop = ...: reason") in terms of the option
@@ -100,14 +95,14 @@ std::string number(double x, int precision = 6) {
   return s.str();
 }
 
-/// Solves `problem` with `Solver` as the options say, prints the report, writes the policy.
-template <class Solver, class D, class M>
-int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
+/// Solves `problem` with the options' algorithm, prints the report, writes the policy. The
+/// solvers are compiled once, for the tool and the Python module alike (tools/solvers).
+int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt) {
   // The oracle upper bound (docs/oracle.md), computed before (and not counted in) the solve.
-  const double upper_bound = sabpi::oracle_upper_bound(problem).value;
-  std::optional<Solver> solver;
+  const double upper_bound = problem.oracle_upper_bound();
+  std::unique_ptr<sabpi::solvers::AnySolver> solver;
   try {
-    solver.emplace(std::move(problem), opt.params);
+    solver = problem.make_solver(opt.algorithm, opt.params);
   } catch (const sabpi::ValidationError& e) {
     if (e.field().rfind("params.", 0) == 0) throw as_usage_error(e);
     throw;  // the built-in problem itself is invalid: a bug, status 1
@@ -130,7 +125,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
   if (opt.seconds) limits.seconds = *opt.seconds;
   if (!opt.iterations && !opt.seconds) limits.seconds = default_seconds;
   limits.target_value = opt.target;
-  if (opt.bound_is_tight) limits.optimum = upper_bound;
+  limits.optimum = problem.optimum();  // NaN unless the bound is known to be reached
   if (opt.max_nodes) limits.max_nodes = *opt.max_nodes;
   if (opt.max_megabytes)
     limits.max_bytes = *opt.max_megabytes > std::numeric_limits<std::size_t>::max() >> 20
@@ -151,13 +146,12 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     line.finish();
   }
 
-  const auto policy = solver->policy();
+  const std::unique_ptr<sabpi::solvers::AnyPolicy> owned_policy = solver->policy();
+  const sabpi::solvers::AnyPolicy& policy = *owned_policy;
   std::optional<sabpi::MonteCarloResult> mc;
   if (opt.evaluate > 0 && !sabpi::cli::interrupted()) {
     // A stream of its own, derived from the seed: the planner's stream is untouched.
-    const sabpi::Rng rng(opt.seed ^ 0x6d6f6e7465636172ULL);
-    mc = sabpi::evaluate_policy(solver->problem().dynamics, solver->problem().model, policy,
-                                opt.evaluate, rng, watch.token());
+    mc = problem.evaluate(policy, opt.evaluate, opt.seed ^ 0x6d6f6e7465636172ULL, watch.token());
   }
 
   std::vector<std::string> unwritten;  // files that could not be written, with the reason
@@ -170,11 +164,7 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
       unwritten.emplace_back(e.what());
     }
   };
-  if (policy_file) {
-    std::ostringstream doc;
-    sabpi::write_policy_json(doc, policy, solver->problem().model, 0, {opt.env, opt.problem_hash});
-    write(policy_file, doc.str());
-  }
+  if (policy_file) write(policy_file, policy.to_json(0));  // names the problem and its hash
   if (svg_file || svg_tree_file) {
     const auto& stats = result.statistics;
     const sabpi::cli::svg::PictureInfo info{
@@ -186,9 +176,8 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
             std::to_string(stats.iterations) + " iterations, " + std::to_string(stats.nodes) +
             " tree nodes, " + number(result.seconds, 3) + " s; policy " +
             std::to_string(policy.size()) + " nodes, upper bound " + number(upper_bound, 4)};
-    if (svg_file) write(svg_file, sabpi::cli::svg::policy_svg(solver->problem(), policy, info));
-    if (svg_tree_file)
-      write(svg_tree_file, sabpi::cli::svg::policy_tree_svg(solver->problem(), policy, info));
+    if (svg_file) write(svg_file, policy.svg(info));
+    if (svg_tree_file) write(svg_tree_file, policy.tree_svg(info));
   }
 
   const auto& stats = result.statistics;
@@ -274,14 +263,6 @@ int run_solver(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
     status = sabpi::cli::exit_failure;
   }
   return status;
-}
-
-/// Runs the algorithm the options name on `problem`.
-template <class D, class M>
-int run_plan(sabpi::Problem<D, M> problem, const PlanOptions& opt) {
-  return sabpi::cli::with_solver_type<D, M>(opt.algorithm, [&](auto solver) {
-    return run_solver<typename decltype(solver)::type>(std::move(problem), opt);
-  });
 }
 
 }  // namespace
@@ -431,15 +412,13 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
     } catch (const sabpi::ValidationError& e) {
       throw as_usage_error(e);
     }
-    if (file)
-      return sabpi::with_problem(file->scenario,
-                                 [&](auto problem) { return run_plan(std::move(problem), *opt); });
-    // Under `--acceptance trace` the bound's tightness is not known.
-    opt->bound_is_tight = opt->acceptance != "trace" &&
-                          sabpi::cli::bound_is_tight(opt->env, {opt->prior_seed, opt->prior});
-    return sabpi::cli::with_environment(opt->env, {opt->prior_seed, opt->prior}, [&](auto problem) {
-      if (opt->acceptance == "trace") problem.model.set_acceptance(sabpi::Acceptance::trace);
-      return run_plan(std::move(problem), *opt);
-    });
+    // A built-in benchmark's optimum is its bound where that is known to be reached, and not
+    // under `--acceptance trace` (tools/solvers/registry.cpp).
+    const auto problem = file ? sabpi::solvers::make_problem(*file)
+                              : sabpi::solvers::make_benchmark(
+                                    opt->env, opt->prior, opt->prior_seed,
+                                    opt->acceptance == "trace" ? sabpi::Acceptance::trace
+                                                               : sabpi::Acceptance::absorbing);
+    return run_solver(*problem, *opt);
   };
 });

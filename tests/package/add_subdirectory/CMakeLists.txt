@@ -6,7 +6,8 @@ project(sabpi_add_subdirectory_consumer LANGUAGES CXX)
 set(SABPI_SOURCE_DIR "" CACHE PATH "sabpi's source tree")
 add_subdirectory("${SABPI_SOURCE_DIR}" sabpi)
 # As a subproject, sabpi builds nothing but its INTERFACE target by default.
-foreach(_option SABPI_BUILD_TESTS SABPI_BUILD_BENCH SABPI_BUILD_EXAMPLES SABPI_BUILD_TOOLS)
+foreach(_option SABPI_BUILD_TESTS SABPI_BUILD_BENCH SABPI_BUILD_EXAMPLES SABPI_BUILD_TOOLS
+                SABPI_BUILD_PYTHON)
   if(${_option})
     message(FATAL_ERROR "${_option} is ON in a subproject; it must default to OFF")
   endif()
