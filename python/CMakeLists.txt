@@ -5,7 +5,9 @@
 find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
-pybind11_add_module(sabpi_python MODULE sabpi_module.cpp)
+# NO_EXTRAS: no link-time optimisation of the binding code, which only converts (it cost a
+# 12 s link and a warning), and no stripping.
+pybind11_add_module(sabpi_python MODULE NO_EXTRAS sabpi_module.cpp)
 set_target_properties(sabpi_python PROPERTIES OUTPUT_NAME sabpi LIBRARY_OUTPUT_DIRECTORY
                                                                  "${PROJECT_BINARY_DIR}/python")
 target_link_libraries(sabpi_python PRIVATE sabpi_solvers sabpi_warnings)

@@ -363,10 +363,14 @@ PYBIND11_MODULE(sabpi, m) {
 
   m.def(
       "benchmark",
-      [](const std::string& name, std::optional<std::string> prior,
+      [](const std::string& name, const py::object& prior_arg,
          std::optional<std::uint64_t> prior_seed) {
-        if (prior && *prior == "paper" && prior_seed) prior.reset();  // the default, overridden
-        return held(sabpi::solvers::make_benchmark(name, prior.value_or(""), prior_seed));
+        // None or a string (py::object: GCC 12 warns falsely on an optional<string> here).
+        if (!prior_arg.is_none() && !py::isinstance<py::str>(prior_arg))
+          throw py::type_error("benchmark: prior must be a string or None");
+        std::string prior = prior_arg.is_none() ? "" : prior_arg.cast<std::string>();
+        if (prior == "paper" && prior_seed) prior.clear();  // the default, overridden
+        return held(sabpi::solvers::make_benchmark(name, prior, prior_seed));
       },
       "name"_a, "prior"_a = "paper", "prior_seed"_a = py::none(),
       "A built-in benchmark: 'door-key', 'fork', 'rock-sample' or 'fire-detection'.\n\n"

@@ -50,6 +50,13 @@ def test_bad_benchmark_arguments_are_value_errors(kwargs, message):
         sabpi.benchmark(**kwargs)
 
 
+def test_a_prior_of_another_type_is_a_type_error():
+    with pytest.raises(TypeError, match="prior must be a string or None"):
+        sabpi.benchmark("fork", prior=0.5)
+    with pytest.raises(TypeError):
+        sabpi.benchmark("fork", prior_seed=-1)
+
+
 def test_a_problem_file_gives_the_benchmark_it_describes(problems_dir):
     p = sabpi.load_problem(problems_dir / "fork.yaml")
     assert p.name == "fork"

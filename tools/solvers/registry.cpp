@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Problems by name (the built-in benchmarks) and by problem file: the dispatch to the one
-// factory per problem type of instances.hpp.
+// factory per problem type of instances.hpp. Compiled as part of the generated unit_b.cpp
+// (tools/solvers/CMakeLists.txt), where it shares the parsing of the headers.
 
 #include <cmath>
 #include <iterator>
