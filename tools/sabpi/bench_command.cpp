@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,6 +38,7 @@
 #include "bench_files.hpp"
 #include "command_registry.hpp"
 #include "environments.hpp"
+#include "ompl_log.hpp"
 #include "problem_file.hpp"
 
 namespace {
@@ -59,6 +61,7 @@ struct BenchOptions {
   std::string shard;
   std::string csv;
   std::string trace;
+  std::string ompl_log;  // --ompl-log PREFIX: PREFIX.<env>.log
   std::uint64_t base_seed = 1;
   bool no_bound = false;
   bool quiet = false;
@@ -286,6 +289,31 @@ int run_grid(const BenchOptions& opt) {
   // run ends. Creating the temporary files now checks the paths before any solve.
   sabpi::cli::AtomicFile(opt.csv, "CSV").discard();
   if (!opt.trace.empty()) sabpi::cli::AtomicFile(opt.trace, "trace CSV").discard();
+  const auto ompl_path = [&](const std::string& env) { return opt.ompl_log + "." + env + ".log"; };
+  if (!opt.ompl_log.empty())
+    for (const std::string& env : envs)
+      sabpi::cli::AtomicFile(ompl_path(env), "OMPL log").discard();
+  OmplExperiment experiment;
+  std::map<std::string, std::vector<OmplRun>> ompl_runs;  // by environment
+  if (!opt.ompl_log.empty()) {
+    char host[256] = "unknown";
+    gethostname(host, sizeof host - 1);
+    host[sizeof host - 1] = 0;
+    const std::time_t now = std::time(nullptr);
+    char date[64];
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::gmtime(&now));
+    experiment = {
+        "",          SABPI_VERSION,
+        host,        date,
+        "",          opt.base_seed,
+        *opt.trials, opt.seconds ? *opt.seconds : std::numeric_limits<double>::infinity()};
+    experiment.setup = "sabpi bench: " + std::to_string(*opt.trials) + " trials, " +
+                       (opt.seconds ? exact(*opt.seconds) + " s" : std::string("no time limit")) +
+                       ", " + (opt.iterations ? std::to_string(*opt.iterations) : "no") +
+                       " iteration limit, base seed " + std::to_string(opt.base_seed) +
+                       (opt.shard.empty() ? std::string() : ", shard " + opt.shard) +
+                       "; value: exact success probability of the returned policy";
+  }
   std::string csv = std::string(runs_header) + '\n';
   std::string trace = std::string(trace_header) + '\n';
   const std::string settings = ',' + (opt.iterations ? std::to_string(*opt.iterations) : "") + ',' +
@@ -329,6 +357,14 @@ int run_grid(const BenchOptions& opt) {
                  fixed(s, 6) + ',' + exact(v) + ',' + time_limit + settings + '\n';
       sabpi::cli::write_file_atomically(opt.csv, csv, "CSV");
       if (!opt.trace.empty()) sabpi::cli::write_file_atomically(opt.trace, trace, "trace CSV");
+      if (!opt.ompl_log.empty()) {
+        auto& env_runs = ompl_runs[run.env];
+        env_runs.push_back({run.algorithm, run.trial, params.seed, prior_seed, r.value, bound,
+                            r.iterations, r.nodes, r.seconds, r.trace});
+        experiment.env = run.env;
+        sabpi::cli::write_file_atomically(ompl_path(run.env),
+                                          ompl_log(experiment, algorithms, env_runs), "OMPL log");
+      }
       ++recorded;
       progress.done("value " + fixed(r.value, 6) + "  " + fixed(r.seconds, 1) + "s");
     } catch (const UsageError&) {
@@ -494,6 +530,10 @@ SABPI_REGISTER_COMMAND(bench, [](CLI::App& parent) -> sabpi::cli::Run {
                   "trial t's prior and planner seeds derive from (base seed, t)")
       ->check(at_least(0))
       ->capture_default_str();
+  cmd->add_option("--ompl-log", opt->ompl_log,
+                  "also write the runs in OMPL's benchmark log format, one file per environment, "
+                  "PREFIX.<env>.log, for ompl_benchmark_statistics and Planner Arena "
+                  "(docs/experiments.md; default: none)");
   cmd->add_flag("--no-bound", opt->no_bound,
                 "leave upper_bound empty (skip the oracle upper bound; default: compute it)");
   cmd->add_flag("--quiet,-q", opt->quiet, "no progress lines on stderr (default: progress shown)");

@@ -182,7 +182,8 @@ class TypedProblem final : public AnyProblem,
     const auto* p = dynamic_cast<const TypedPolicy<D, M>*>(&policy);
     if (p == nullptr || p->problem().get() != this)
       throw cli::UsageError("policy: made for the problem '" + policy.problem()->name() +
-                            "', not for this '" + source_.name + "' (another problem object)");
+                            "', not for this '" + source_.name +
+                            "' (another problem object: evaluate it on the policy's own problem)");
     return *p;
   }
 
