@@ -208,8 +208,9 @@ struct BanditSubtree {
   static constexpr bool bandit = true;
 };
 
-/// The whole tree, no bandit selection, one nearest-neighbour search over every node that
-/// can still improve (the kinodynamic RRT baseline, docs/baselines.md).
+/// The whole tree, no bandit selection: every node that can still improve, one RRT per
+/// discrete mode, each pick's mode uniform over them (the kinodynamic RRT baseline,
+/// docs/baselines.md).
 struct WholeTree {
   static constexpr bool bandit = false;
 };
@@ -384,7 +385,10 @@ class BeliefTreePlanner {
           }
         }
     } else {
-      expander_.activate(0);  // one mode: every node that can improve
+      // Every discrete state: RRT on the hybrid space picks one uniformly, then its node
+      // nearest to a sampled state (one RRT over all nodes would let the states with most
+      // nodes take nearly every pick: a branch below an observation would never grow).
+      for (std::uint32_t m = 0; m < mode_of_.size(); ++m) expander_.activate(m);
     }
     ++stats_.iterations;
     if (expander_.size() == 0) {
@@ -415,7 +419,6 @@ class BeliefTreePlanner {
   /// latest observation node, so that one tree serves one branch only, fragmented the trees
   /// and measured far worse on Door-Key: docs/semantics.md.)
   std::uint32_t mode(BeliefId b, RegionMask occupancy) {
-    if constexpr (!Selection::bandit) return 0;
     const auto [it, fresh] =
         mode_of_.try_emplace(ModeKey{b, occupancy}, static_cast<std::uint32_t>(mode_of_.size()));
     return it->second;
