@@ -27,12 +27,15 @@ void check_sound(const Solver& solver, std::uint64_t seed) {
 }  // namespace
 
 TEST_SUITE("baselines") {
-  TEST_CASE("kinodynamic RRT: one pooled tree, sound values") {
+  TEST_CASE("kinodynamic RRT: sound values, and Door-Key's branches grow (one RRT per mode)") {
     using P = decltype(sabpi::door_key());
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       CAPTURE(seed);
       sabpi::KinodynamicRrt<P::DynamicsType, P::ModelType> rrt(sabpi::door_key(), {.seed = seed});
-      rrt.solve({.iterations = 30});
+      rrt.solve({.iterations = 60});
+      // With one index over all nodes the branch below a key's observation never grew and
+      // every run scored 0; with a uniform mode per step these seeds reach 1 by iteration 39.
+      CHECK(rrt.value() > 0.5);
       CHECK(rrt.value() <= 1.0);
       check_sound(rrt, 10 + seed);
     }
