@@ -10,6 +10,7 @@
 #include "sabpi/baselines/tree_baselines.hpp"
 #include "sabpi/benchmarks/door_key.hpp"
 #include "sabpi/benchmarks/fork.hpp"
+#include "sabpi/benchmarks/rock_sample.hpp"
 #include "sabpi/evaluation/monte_carlo.hpp"
 
 namespace {
@@ -52,15 +53,27 @@ TEST_SUITE("baselines") {
   }
 
   TEST_CASE("SaBRS on Fork: no winning policy exists, its heuristic policy is scored exactly") {
-    // With both passages possibly blocked, no policy wins in the worst case.
+    // With both passages possibly blocked, no policy wins in the worst case; the heuristic
+    // ranks the mass that can still succeed, so the policy it returns drives through a
+    // passage (it used to stop at the start: value 0 at any budget).
     using P = decltype(sabpi::fork());
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       CAPTURE(seed);
       sabpi::SaBRS<P::DynamicsType, P::ModelType> sabrs(sabpi::fork(), {.seed = seed});
-      sabrs.solve({.iterations = 20});
+      sabrs.solve({.iterations = 60});
       CHECK(sabrs.tree_score().value == 0.0);
+      CHECK(sabrs.value() > 0.0);
       check_sound(sabrs, 30 + seed);
     }
+  }
+
+  TEST_CASE("SaBRS on Rock-Sample: a rock that may be bad is still sampled") {
+    using P = decltype(sabpi::rock_sample());
+    sabpi::SaBRS<P::DynamicsType, P::ModelType> sabrs(sabpi::rock_sample(), {.seed = 1});
+    sabrs.solve({.iterations = 60});
+    CHECK(sabrs.tree_score().value == 0.0);
+    CHECK(sabrs.value() > 0.0);
+    check_sound(sabrs, 40);
   }
 }
 

@@ -245,8 +245,12 @@ class PoHmm {
         }
   }
 
-  /// The largest distance to acceptance over the support of b (SaBRS's heuristic cost).
+  /// The largest distance to acceptance over the support of b.
   double worst_distance(BeliefId b) const { return records_[b].worst_distance; }
+  /// The largest distance to acceptance over the support's states that can still reach it
+  /// (trapped states left out; the unreachable distance when all are trapped): SaBRS's
+  /// heuristic cost, which keeps ranking the progress of the mass that can still win.
+  double worst_live_distance(BeliefId b) const { return records_[b].worst_live_distance; }
 
   /// Fewest letters (of those the regions can produce) from q to acceptance.
   double distance_to_acceptance(AutomatonState q) const {
@@ -360,6 +364,7 @@ class PoHmm {
     double trapped;
     double progress;
     double worst_distance;
+    double worst_live_distance;
   };
 
   static std::string list_text(const std::vector<std::string>& names) {
@@ -405,15 +410,20 @@ class PoHmm {
         if (same) return id;
       }
     }
-    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0, 0};
+    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0, 0,
+               -1};
     for (const auto& entry : scratch_) {
-      rec.progress -= entry.p * distance_to_acceptance(entry.q);
-      rec.worst_distance = std::max(rec.worst_distance, distance_to_acceptance(entry.q));
+      const double d = distance_to_acceptance(entry.q);
+      rec.progress -= entry.p * d;
+      rec.worst_distance = std::max(rec.worst_distance, d);
       if (automaton_.is_accepting(entry.q))
         rec.accepted += entry.p;
       else if (automaton_.is_trap(entry.q))
         rec.trapped += entry.p;
+      if (!automaton_.is_trap(entry.q)) rec.worst_live_distance = std::max(rec.worst_live_distance, d);
     }
+    if (rec.worst_live_distance < 0)  // every state trapped
+      rec.worst_live_distance = static_cast<double>(automaton_.num_states()) + 1.0;
     arena_.insert(arena_.end(), scratch_.begin(), scratch_.end());
     const auto id = static_cast<BeliefId>(records_.size());
     records_.push_back(rec);

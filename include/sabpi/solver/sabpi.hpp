@@ -181,8 +181,9 @@ struct ExpectedSuccess {
 /// synthesis for nondeterministic hybrid systems", RA-L 2024), ignoring probabilities: a
 /// node wins (1) when every environment state of its support is accepted; an action's value
 /// is the minimum over its outcomes. Ties (and all losing policies) are ordered by the
-/// heuristic cost of docs/baselines.md: the worst case over the support of the automaton distance
-/// to acceptance. The policy it returns is scored by exact evaluation, like every other.
+/// heuristic cost of docs/baselines.md: the worst case, over the support's states that are not
+/// trapped, of the automaton distance to acceptance. The policy it returns is scored by exact
+/// evaluation, like every other.
 struct WorstCase {
   using Backup = WorstCaseBackup;
   static constexpr bool tree_value_is_exact = false;
@@ -190,15 +191,19 @@ struct WorstCase {
   template <class M>
   static Score leaf(const M& model, BeliefId b) {
     const double win = model.accepted_mass(b) >= 1.0 - 1e-12 ? 1.0 : 0.0;
-    if constexpr (requires { model.worst_distance(b); })
+    if constexpr (requires { model.worst_live_distance(b); })
+      return {win, -model.worst_live_distance(b)};
+    else if constexpr (requires { model.worst_distance(b); })
       return {win, -model.worst_distance(b)};
     else
       return {win, 0.0};
   }
-  /// Worth growing: not won yet, and no mass is trapped (a trapped state can never win).
+  /// Worth growing: not won yet, and some mass neither accepted nor trapped. A node with
+  /// trapped mass can never win, but its live mass can still progress, which the heuristic
+  /// ranks: its best trajectory is the policy SaBRS returns when nothing wins.
   template <class M>
   static bool improvable(const M& model, BeliefId b, double value) {
-    return value < 1.0 - 1e-12 && model.trapped_mass(b) <= 0.0 && model.accepted_mass(b) < 1.0;
+    return value < 1.0 - 1e-12 && model.accepted_mass(b) + model.trapped_mass(b) < 1.0 - 1e-12;
   }
 };
 
