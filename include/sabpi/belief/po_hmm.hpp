@@ -410,8 +410,7 @@ class PoHmm {
         if (same) return id;
       }
     }
-    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0, 0,
-               -1};
+    Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0, 0, -1};
     for (const auto& entry : scratch_) {
       const double d = distance_to_acceptance(entry.q);
       rec.progress -= entry.p * d;
@@ -420,7 +419,8 @@ class PoHmm {
         rec.accepted += entry.p;
       else if (automaton_.is_trap(entry.q))
         rec.trapped += entry.p;
-      if (!automaton_.is_trap(entry.q)) rec.worst_live_distance = std::max(rec.worst_live_distance, d);
+      if (!automaton_.is_trap(entry.q))
+        rec.worst_live_distance = std::max(rec.worst_live_distance, d);
     }
     if (rec.worst_live_distance < 0)  // every state trapped
       rec.worst_live_distance = static_cast<double>(automaton_.num_states()) + 1.0;
