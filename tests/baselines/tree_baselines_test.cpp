@@ -12,6 +12,7 @@
 #include "sabpi/benchmarks/fork.hpp"
 #include "sabpi/benchmarks/rock_sample.hpp"
 #include "sabpi/evaluation/monte_carlo.hpp"
+#include "sanitized.hpp"
 
 namespace {
 
@@ -20,7 +21,7 @@ void check_sound(const Solver& solver, std::uint64_t seed) {
   const auto policy = solver.policy();
   CHECK(solver.value() == doctest::Approx(policy.value()).epsilon(1e-12));
   const auto mc = sabpi::evaluate_policy(solver.problem().dynamics, solver.problem().model, policy,
-                                         20000, sabpi::Rng(seed));
+                                         sabpi::test::monte_carlo_runs, sabpi::Rng(seed));
   CHECK(mc.mismatches == 0);
   CHECK(std::abs(solver.value() - mc.success_rate) <= 4 * std::max(mc.standard_error, 5e-5));
 }
@@ -30,10 +31,10 @@ void check_sound(const Solver& solver, std::uint64_t seed) {
 TEST_SUITE("baselines") {
   TEST_CASE("kinodynamic RRT: sound values, and Door-Key's branches grow (one RRT per mode)") {
     using P = decltype(sabpi::door_key());
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(3, 1); ++seed) {
       CAPTURE(seed);
       sabpi::KinodynamicRrt<P::DynamicsType, P::ModelType> rrt(sabpi::door_key(), {.seed = seed});
-      rrt.solve({.iterations = 60});
+      rrt.solve({.iterations = 60, .target_value = 0.6});  // stops once the claim holds
       // With one index over all nodes the branch below a key's observation never grew and
       // every run scored 0; with a uniform mode per step these seeds reach 1 by iteration 39.
       CHECK(rrt.value() > 0.5);
@@ -57,10 +58,10 @@ TEST_SUITE("baselines") {
     // ranks the mass that can still succeed, so the policy it returns drives through a
     // passage (it used to stop at the start: value 0 at any budget).
     using P = decltype(sabpi::fork());
-    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(2, 1); ++seed) {
       CAPTURE(seed);
       sabpi::SaBRS<P::DynamicsType, P::ModelType> sabrs(sabpi::fork(), {.seed = seed});
-      sabrs.solve({.iterations = 60});
+      sabrs.solve({.iterations = 60, .target_value = 1e-6});  // stops once the value is above 0
       CHECK(sabrs.tree_score().value == 0.0);
       CHECK(sabrs.value() > 0.0);
       check_sound(sabrs, 30 + seed);
@@ -70,7 +71,7 @@ TEST_SUITE("baselines") {
   TEST_CASE("SaBRS on Rock-Sample: a rock that may be bad is still sampled") {
     using P = decltype(sabpi::rock_sample());
     sabpi::SaBRS<P::DynamicsType, P::ModelType> sabrs(sabpi::rock_sample(), {.seed = 1});
-    sabrs.solve({.iterations = 60});
+    sabrs.solve({.iterations = 60, .target_value = 1e-6});  // stops once the value is above 0
     CHECK(sabrs.tree_score().value == 0.0);
     CHECK(sabrs.value() > 0.0);
     check_sound(sabrs, 40);

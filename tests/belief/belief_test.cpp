@@ -619,9 +619,11 @@ TEST_SUITE("belief") {
     Model m = rock_model(env);
     REQUIRE(m.observation_regions().size() == 2);
     const auto region = box({0, 1}, {5.0, 5.0}, {6.0, 6.0});
-    for (int i = 0; i < 29; ++i)
-      CHECK_NOTHROW(m.add_observation_region("s" + std::to_string(i), region,
-                                             sabpi::boolean_sensor(env, 0, 0.8)));
+    for (int i = 0; i < 29; ++i) {
+      std::string name = "s";  // appended: GCC 12 -O3 warns falsely (-Wrestrict) on "s" + string
+      name += std::to_string(i);
+      CHECK_NOTHROW(m.add_observation_region(name, region, sabpi::boolean_sensor(env, 0, 0.8)));
+    }
     CHECK(m.observation_regions().size() == 31);
     CHECK(field_of([&] {
             m.add_observation_region("one too many", region, sabpi::boolean_sensor(env, 0, 0.8));
