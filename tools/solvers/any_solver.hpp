@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file
-/// Problems, solvers and policies behind one interface, whatever their types: the Python
-/// module (python/) works on a problem chosen at run time without compiling every solver on
-/// every problem type itself. The typed side is tools/solvers/typed_solver.hpp; the one
-/// instantiation per problem type is compiled once into the `sabpi_solvers` library.
+/// Problems, solvers and policies behind one interface, whatever their types: `sabpi plan`,
+/// `sabpi bench` and the Python module (python/) work on a problem chosen at run time without
+/// compiling every solver on every problem type themselves. The typed side is
+/// tools/solvers/typed_solver.hpp; each problem type's instantiation is compiled once into
+/// the `sabpi_solvers` library.
 ///
 /// Errors: `ValidationError` (a parameter or limit, named), `cli::UsageError` (an unknown name,
 /// a bad problem or policy document, naming where), both with a message fit for a user.
