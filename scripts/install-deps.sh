@@ -14,6 +14,7 @@ packages=(
   librsvg2-bin                        # tests: renders the tool's SVG pictures to PNG
   zlib1g-dev                          # tests: decodes those PNGs (tests/render)
   valgrind                            # tests: the CLI under memcheck
+  slurm-wlm munge parallel            # tests: the Slurm and GNU parallel recipes (tests/distributed)
   doxygen                             # the API reference (docs target)
   pybind11-dev python3-dev            # the Python module (python/, docs/python.md)
   python3-numpy python3-pytest python3-matplotlib  # its arrays, its tests, its example's plot
