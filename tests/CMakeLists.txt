@@ -8,6 +8,7 @@
 #   tests/compile_fail/*.cpp         -> must not compile; first line `// expect-error: <regex>`
 #   tests/quality/, tests/package/   -> the quality gates and the consumer projects
 #   tests/fuzz/, tests/memcheck/     -> libFuzzer targets, the tool under Valgrind (quality gates)
+#   tests/distributed/               -> the Slurm and GNU parallel recipes run for real (quality)
 find_package(doctest 2.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -26,7 +27,7 @@ if(NOT SABPI_MONA_EXECUTABLE)
   set(SABPI_MONA_EXECUTABLE "")
 endif()
 
-set(_special_folders package quality compile_fail static fuzz memcheck)
+set(_special_folders package quality compile_fail static fuzz memcheck distributed)
 set(_tool_components cli bench_cli)
 file(GLOB _children LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(_dir IN LISTS _children)
@@ -126,5 +127,6 @@ if(SABPI_QUALITY_TESTS)
   add_subdirectory(fuzz)
   if(SABPI_BUILD_TOOLS)
     add_subdirectory(memcheck)
+    add_subdirectory(distributed)
   endif()
 endif()
