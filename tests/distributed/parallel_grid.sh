@@ -45,6 +45,13 @@ sabpi_dir() {
   ln -s "$sabpi" "$1/build/bin/sabpi"
 }
 
+check_plots() {
+  local f
+  for f in plots/values.svg plots/ratio.svg plots/anytime.svg; do
+    [[ -s "$f" ]] || die "bench plot drew no $PWD/$f"
+  done
+}
+
 cd "$tmp"
 "$sabpi" bench "${GRID_ARGS[@]}" -q --csv reference.runs.csv --trace reference.trace.csv ||
   die "the unsharded grid run failed"
@@ -59,9 +66,7 @@ parallel -j 2 ./build/bin/sabpi bench "${GRID_ARGS[@]}" \
 ./build/bin/sabpi bench merge -o runs.csv runs.*.csv
 ./build/bin/sabpi bench merge -o trace.csv trace.*.csv
 ./build/bin/sabpi bench plot --csv runs.csv --trace trace.csv --out plots >/dev/null
-for f in plots/values.svg plots/ratio.svg plots/anytime.svg; do
-  [[ -s "$f" ]] || die "bench plot drew no $f"
-done
+check_plots
 check_same_grid runs.csv ../reference.runs.csv "$GRID_RUNS"
 check_same_grid trace.csv ../reference.trace.csv
 
@@ -100,6 +105,8 @@ echo "2 0")
   die "bench.joblog (seq, exit) should be: $(tr '\n' ';' <<<"$expected") but is: $(tr '\n' ';' <<<"$log")"
 ./build/bin/sabpi bench merge -o runs.csv runs.*.csv
 ./build/bin/sabpi bench merge -o trace.csv trace.*.csv
+./build/bin/sabpi bench plot --csv runs.csv --trace trace.csv --out plots >/dev/null
+check_plots
 check_same_grid runs.csv ../reference.runs.csv "$GRID_RUNS"
 check_same_grid trace.csv ../reference.trace.csv
 
