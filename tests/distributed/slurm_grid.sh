@@ -178,6 +178,15 @@ N=$GRID_SHARDS
     --trace "results/trace.\$SLURM_ARRAY_TASK_ID.csv"
 EOF
 
+# docs/experiments.md quotes this file: the quote must be what the test runs.
+docs="$here/../../docs/experiments.md"
+quoted=$(awk '/^\*\*Tested\.\*\* `tests\/distributed\/slurm_grid.sh`/ { found = 1 }
+  found && /^```/ { if (inside) exit; inside = 1; next }
+  inside { print }' "$docs")
+[[ "$quoted" == "$(<bench.sbatch)" ]] ||
+  die "the bench.sbatch quoted in $docs (after '**Tested.**') is not the one this test runs:
+$(diff <(echo "$quoted") bench.sbatch)"
+
 mkdir -p logs results
 jobid=$(sbatch --parsable bench.sbatch) || die "sbatch of the job array failed"
 mergeid=$(sbatch --parsable --dependency=afterok:$jobid --kill-on-invalid-dep=yes \
