@@ -27,6 +27,8 @@ cmake_dependent_option(SABPI_COMPILE_TESTS
   "SABPI_BUILD_TESTS" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# std::jthread: SolverParams::threads runs the Explore steps on a pool of threads.
+find_package(Threads REQUIRED)
 
 # The Python module (python/, docs/python.md): on by default at top level when Python's headers
 # and pybind11 are found. Debian's /usr/bin/python3 unless Python_EXECUTABLE is given: Debian's
@@ -45,14 +47,14 @@ endif()
 option(SABPI_BUILD_PYTHON "Build the Python module sabpi into <build>/python (needs pybind11)"
        ${_sabpi_python_default})
 
-# --- the library: headers only, Eigen its one usage requirement -------------------------------
+# --- the library: headers only, Eigen (and the platform's threads) its usage requirements ------
 file(GLOB_RECURSE sabpi_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/sabpi/*.hpp")
 
 add_library(sabpi_headers INTERFACE)
 add_library(sabpi::sabpi ALIAS sabpi_headers)
 set_target_properties(sabpi_headers PROPERTIES EXPORT_NAME sabpi)
 target_compile_features(sabpi_headers INTERFACE cxx_std_20)
-target_link_libraries(sabpi_headers INTERFACE Eigen3::Eigen)
+target_link_libraries(sabpi_headers INTERFACE Eigen3::Eigen Threads::Threads)
 target_sources(
   sabpi_headers
   INTERFACE FILE_SET HEADERS

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The program every consumer project of tests/package builds: it needs sabpi's headers, C++20
-// concepts and Eigen (sabpi's one usage requirement), and prints "sabpi consumer: ok". It also
-// draws a problem of its own (drawn_problem.hpp) with the library's pictures.
+// concepts, Eigen and the platform's threads (sabpi's usage requirements), and prints "sabpi
+// consumer: ok". It also solves a problem of its own on two threads (drawn_problem.hpp) and
+// draws it with the library's pictures.
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdio>

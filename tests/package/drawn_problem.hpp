@@ -87,7 +87,7 @@ struct Drawn {
 };
 
 inline Drawn draw_labs() {
-  auto solver = sabpi::make_sabpi(labs(), {.seed = 7});
+  auto solver = sabpi::make_sabpi(labs(), {.seed = 7, .threads = 2});  // threads link everywhere
   const auto result = solver.solve({.iterations = 30, .target_value = 0.9});
   const auto policy = solver.policy();
   const sabpi::viz::PictureInfo info{"labs: a problem of the consumer's own",

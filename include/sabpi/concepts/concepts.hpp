@@ -128,6 +128,37 @@ concept Expander = Dynamics<D> && std::constructible_from<E, const D&> &&
   { e.last_was_local() } -> std::convertible_to<bool>;
 };
 
+/// What `ParallelExpander::pick` returns: the node to expand, and whether it was a local
+/// (subtree or branch) pick, as `last_was_local()` tells after a `select`.
+struct ExpanderPick {
+  std::uint32_t id;
+  bool local;
+};
+
+/// \brief An `Expander` whose node choice can run on several threads at once: optional, the
+/// planners need it for `SolverParams::threads` >= 2.
+///
+/// Must provide `pick(rng, sampler)` callable on a const expander with a const sampler,
+/// choosing as `select` does (same draws from `rng`) without recording anything.
+/// The compiler cannot check: that concurrent `pick` calls do not race (no hidden mutable
+/// state), while nothing is added or activated meanwhile.
+/// Satisfied by: `RrtExpander<D>`, `EstExpander<D>`.
+template <class E, class S>
+concept ParallelExpander = requires(const E& e, Rng& rng, const S& s) {
+  { e.pick(rng, s) } -> std::same_as<ExpanderPick>;
+};
+
+/// \brief A `Sampler` whose draws can run on several threads at once (each with its own
+/// generator): its three functions callable on a const sampler. Needed with `threads` >= 2.
+/// The compiler cannot check: that they modify nothing shared.
+/// Satisfied by: `UniformSampler<D>`.
+template <class S, class D>
+concept ParallelSampler = Sampler<S, D> && requires(const S& s, Rng& rng, double t_max) {
+  { s.sample_state(rng) } -> std::convertible_to<typename D::State>;
+  { s.sample_control(rng) } -> std::convertible_to<typename D::Control>;
+  { s.sample_duration(rng, t_max) } -> std::convertible_to<double>;
+};
+
 /// \brief An `Expander` that grows whole branches of the policy tree: optional, SaBPI uses it
 /// to make expansion complete per branch.
 ///

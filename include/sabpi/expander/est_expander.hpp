@@ -76,14 +76,20 @@ class EstExpander {
   }
 
   template <class S>
-  std::uint32_t select(Rng& rng, S&) {
+  std::uint32_t select(Rng& rng, S& sampler) {
+    return pick(rng, sampler).id;
+  }
+
+  /// What `select` does: safe on several threads at once while no node is added or activated.
+  template <class S>
+  ExpanderPick pick(Rng& rng, S&) const {
     std::uint32_t s;
     do {
       s = active_[active_.size() > 1 ? rng.below(active_.size()) : 0];
     } while (modes_[s].count == 0);
     const Mode& m = modes_[s];
     const auto& cell = m.cells[rng.below(m.cells.size())];
-    return cell[rng.below(cell.size())];
+    return {cell[rng.below(cell.size())], false};
   }
 
  private:

@@ -4,6 +4,7 @@
 /// RRT-style node selection for the Explore step (LaValle and Kuffner, "Randomized
 /// kinodynamic planning", 2001): sample a state, expand the nearest node.
 
+#include <atomic>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "sabpi/concepts/concepts.hpp"
+#include "sabpi/parallel/worker_pool.hpp"
 #include "sabpi/random/rng.hpp"
 #include "sabpi/spatial/spatial_index.hpp"
 #include "sabpi/tree/chunked_vector.hpp"
@@ -111,6 +113,7 @@ class RrtExpander {
     active_branches_.clear();
     size_ = 0;
     branch_bytes_ = 0;
+    waiting_.clear();
   }
 
   /// Deactivates every mode and branch (a new subtree is selected).
@@ -148,7 +151,8 @@ class RrtExpander {
   /// without policy selection, which never activate one).
   void add(std::uint32_t id, const State& x, std::uint32_t mode) {
     const std::uint32_t s = mode_slot(mode);
-    modes_[s].index.insert(compact(x), id);
+    insert(mode_target(s), compact(x), id);
+    ++modes_[s].count;
     if (modes_[s].active) ++size_;
   }
 
@@ -170,10 +174,30 @@ class RrtExpander {
         activate_slot(s);
       }
     }
-    Index& index = trees_[it->second].index;
-    const std::size_t before = index.memory_bytes();
-    index.insert(compact(x), id);
-    branch_bytes_ += index.memory_bytes() - before;  // modulo 2^64: exact when it shrinks too
+    insert(tree_target(it->second), compact(x), id);
+  }
+
+  /// From now on `add` only files where each node goes, and `flush_inserts` inserts them
+  /// (off: `add` inserts at once, as by default). `pick` must not run while inserts wait.
+  void defer_inserts(bool on) { defer_ = on; }
+
+  /// Inserts the nodes `add` filed since the last flush, each index's in the order they were
+  /// filed, so that every index ends as if inserted one by one; the indices are independent,
+  /// so `for_each(n, body)` (a `WorkerPool`'s, say) may run their groups on several threads.
+  template <class ForEach>
+  void flush_inserts(ForEach&& for_each) {
+    std::atomic<std::size_t> grown{0};  // the branch trees' bytes, modulo 2^64 as below
+    for_each_group(
+        waiting_, [](const Waiting& w) { return w.target; }, for_each,
+        [&](const Waiting* first, const Waiting* last) {
+          Index& index = index_of(first->target);
+          const std::size_t before = index.memory_bytes();
+          for (const Waiting* w = first; w != last; ++w) index.insert(w->point, w->id);
+          if (is_tree(first->target))
+            grown.fetch_add(index.memory_bytes() - before, std::memory_order_relaxed);
+        });
+    branch_bytes_ += grown.load(std::memory_order_relaxed);
+    waiting_.clear();
   }
 
   /// Part of the `Expander` contract; the branch trees make it unnecessary here.
@@ -205,25 +229,59 @@ class RrtExpander {
 
   template <class S>
   std::uint32_t select(Rng& rng, S& sampler) {
-    last_local_ = !active_trees_.empty() && (rng() >> 63) != 0;
-    if (last_local_) {
-      const Tree& t = trees_[active_trees_[pick(rng, active_trees_.size())]];
-      if (rng.below(uniform_pick_period) == 0) return t.index.id_at(rng.below(t.index.size()));
-      return t.index.nearest(compact(sampler.sample_state(rng)));
+    const ExpanderPick p = pick(rng, sampler);
+    last_local_ = p.local;
+    return p.id;
+  }
+
+  /// What `select` does, recording nothing: safe on several threads at once (with a sampler
+  /// whose draws are), while no node is added or activated.
+  template <class S>
+  ExpanderPick pick(Rng& rng, S& sampler) const {
+    if (!active_trees_.empty() && (rng() >> 63) != 0) {
+      const Tree& t = trees_[active_trees_[uniform(rng, active_trees_.size())]];
+      if (rng.below(uniform_pick_period) == 0)
+        return {t.index.id_at(rng.below(t.index.size())), true};
+      return {t.index.nearest(compact(sampler.sample_state(rng))), true};
     }
     // Uniform over the active modes that hold a node.
     std::uint32_t s;
     do {
-      s = active_modes_[pick(rng, active_modes_.size())];
+      s = active_modes_[uniform(rng, active_modes_.size())];
     } while (modes_[s].index.empty());
-    return modes_[s].index.nearest(compact(sampler.sample_state(rng)));
+    return {modes_[s].index.nearest(compact(sampler.sample_state(rng))), false};
   }
 
  private:
   struct Mode {
     Index index;  ///< every node of the mode, under its tree node id
     bool active = false;
+    std::size_t count = 0;  ///< nodes of the mode, those waiting for `flush_inserts` included
   };
+  /// A node waiting for `flush_inserts`: target 2 s is mode slot s's index, 2 t + 1 tree t's.
+  struct Waiting {
+    std::uint32_t target;
+    std::uint32_t id;
+    CompactState<D> point;
+  };
+
+  static std::uint32_t mode_target(std::uint32_t slot) { return 2 * slot; }
+  static std::uint32_t tree_target(std::uint32_t tree) { return 2 * tree + 1; }
+  static bool is_tree(std::uint32_t target) { return (target & 1U) != 0; }
+  Index& index_of(std::uint32_t target) {
+    return is_tree(target) ? trees_[target / 2].index : modes_[target / 2].index;
+  }
+
+  void insert(std::uint32_t target, const CompactState<D>& point, std::uint32_t id) {
+    if (defer_) {
+      waiting_.push_back({target, id, point});
+      return;
+    }
+    Index& index = index_of(target);
+    const std::size_t before = index.memory_bytes();
+    index.insert(point, id);
+    if (is_tree(target)) branch_bytes_ += index.memory_bytes() - before;  // modulo 2^64
+  }
   struct Tree {
     Index index;         ///< the nodes of one branch in one mode
     std::uint32_t mode;  ///< the mode's slot
@@ -234,14 +292,14 @@ class RrtExpander {
   };
 
   static CompactState<D> compact(const State& x) { return x.template cast<float>(); }
-  static std::size_t pick(Rng& rng, std::size_t n) { return n > 1 ? rng.below(n) : 0; }
+  static std::size_t uniform(Rng& rng, std::size_t n) { return n > 1 ? rng.below(n) : 0; }
   static std::uint64_t tree_key(std::uint32_t mode_slot, std::uint32_t branch) {
     return (std::uint64_t{mode_slot} << 32) | branch;
   }
 
   std::uint32_t mode_slot(std::uint32_t mode) {
     auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
-    if (fresh) modes_.push_back({Index(metric_, index_params_), false});
+    if (fresh) modes_.push_back({Index(metric_, index_params_), false, 0});
     return it->second;
   }
 
@@ -251,7 +309,7 @@ class RrtExpander {
     if (modes_[s].active) return;
     modes_[s].active = true;
     active_modes_.push_back(s);
-    size_ += modes_[s].index.size();
+    size_ += modes_[s].count;
   }
 
   CompactDynamicsMetric<D> metric_;
@@ -267,6 +325,8 @@ class RrtExpander {
   std::size_t size_ = 0;
   std::size_t branch_bytes_ = 0;  ///< the branch trees' indices and the branches' tree lists
   bool last_local_ = false;
+  bool defer_ = false;
+  std::vector<Waiting> waiting_;
 };
 
 }  // namespace sabpi

@@ -12,9 +12,11 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -23,6 +25,7 @@
 #include "sabpi/concepts/concepts.hpp"
 #include "sabpi/core/validation.hpp"
 #include "sabpi/expander/rrt_expander.hpp"
+#include "sabpi/parallel/worker_pool.hpp"
 #include "sabpi/policy/policy.hpp"
 #include "sabpi/problem/problem.hpp"
 #include "sabpi/random/rng.hpp"
@@ -48,6 +51,18 @@ struct SolverParams {
   /// node with a better continuation (a witness), replay that witness's controls from the
   /// picked node instead of a random control (docs/semantics.md, "Replaying witnesses").
   double replay = 0.25;
+  /// Threads for the Explore steps (0: one per core, `std::thread::hardware_concurrency`).
+  /// 1 runs them one after another. From 2 on, each iteration's Explore steps run in batches
+  /// of `parallel_batch`: every step of a batch picks its node and propagates on the tree as
+  /// the batch found it, in parallel, then the batch's results join the tree one by one in a
+  /// fixed order, so any thread count from 2 on grows the same tree as any other (a tree that
+  /// differs from the one-thread tree, as another seed's would). docs/parallel.md.
+  unsigned threads = 1;
+
+  /// The threads `threads` asks for (0 resolved to the number of cores, at least 1).
+  [[nodiscard]] unsigned resolved_threads() const {
+    return threads != 0 ? threads : std::max(1U, std::thread::hardware_concurrency());
+  }
 
   /// Throws ValidationError naming the field.
   void validate() const {
@@ -59,7 +74,15 @@ struct SolverParams {
     detail::require(std::isfinite(nn_approximation) && nn_approximation >= 0,
                     "params.nn_approximation", nn_approximation, "must be finite and >= 0");
     detail::require(replay >= 0 && replay <= 1, "params.replay", replay, "must lie in [0, 1]");
+    detail::require(threads <= max_threads, "params.threads", threads,
+                    "must be at most " + detail::to_text(max_threads) + " (0: one per core)");
   }
+
+  static constexpr unsigned max_threads = 1024;
+  /// Explore steps per parallel batch (threads >= 2): a step's node is picked among the nodes
+  /// that existed when its batch began, so a batch must be short against the k steps of an
+  /// iteration; long enough that handing it to the threads costs little (docs/parallel.md).
+  static constexpr std::size_t parallel_batch = 64;
 };
 
 /// When to stop. Every limit is optional; the first one reached stops the solve. A solve
@@ -156,6 +179,31 @@ struct SolveResult {
   Statistics statistics;
 };
 
+/// An expander that can file a batch's nodes and insert them into its indices later, on
+/// several threads (`RrtExpander::defer_inserts`, `flush_inserts`): optional, it shortens the
+/// serial part of a parallel batch.
+template <class X>
+concept DeferringExpander = requires(X& e) {
+  e.defer_inserts(true);
+  e.flush_inserts(SerialForEach{});
+};
+
+/// Time of the parallel Explore steps (`SolverParams::threads` >= 2), split into the part run
+/// on all threads (picking and propagating) and the part run on one (joining the tree): the
+/// second bounds the speed-up more threads can give (docs/parallel.md).
+struct ParallelProfile {
+  double parallel_seconds = 0;  ///< picking and propagating, on all threads
+  double serial_seconds = 0;    ///< joining the tree, on one
+  double insert_seconds = 0;    ///< the new nodes into the indices, one thread per index
+  std::uint64_t batches = 0;
+
+  /// serial / (serial + parallel), or 0 before any batch.
+  [[nodiscard]] double serial_fraction() const {
+    const double total = serial_seconds + parallel_seconds;
+    return total > 0 ? serial_seconds / total : 0;
+  }
+};
+
 /// Success probability, backed up as an exact expectation (SaBPI and the RRT baseline).
 /// Ties between equal values go to more expected task progress.
 struct ExpectedSuccess {
@@ -246,8 +294,21 @@ class BeliefTreePlanner {
         expander_(make_expander(problem_.dynamics, params_)),
         rng_(params.seed) {
     problem_.validate();
+    if (const unsigned threads = params_.resolved_threads(); threads >= 2) {
+      if constexpr (parallel_capable) {
+        pool_ = std::make_unique<WorkerPool>(threads);
+        if constexpr (DeferringExpander<E>) expander_.defer_inserts(true);
+      } else {
+        throw ValidationError("params.threads", detail::to_text(params_.threads),
+                              "this planner's expander or sampler cannot run on several threads "
+                              "(needs ParallelExpander and ParallelSampler); use 1");
+      }
+    }
     reset();
   }
+
+  /// Whether this planner's components allow `SolverParams::threads` >= 2.
+  static constexpr bool parallel_capable = ParallelExpander<E, S> && ParallelSampler<S, D>;
 
   BeliefTreePlanner(const BeliefTreePlanner&) = delete;  // the expander refers to our dynamics
   BeliefTreePlanner& operator=(const BeliefTreePlanner&) = delete;
@@ -258,6 +319,10 @@ class BeliefTreePlanner {
     problem_.model.clear_beliefs();
     rng_.reseed(params_.seed);
     stats_ = {};
+    profile_ = {};
+    pending_replays_.clear();
+    replay_budget_.clear();
+    witness_waiting_.clear();
     if constexpr (requires(std::vector<RegionMask> v) { problem_.model.prepare_progress(v); }) {
       // The letters the workspace can produce, from states sampled with a generator of
       // their own (the planner's stream stays as the seed made it).
@@ -345,6 +410,9 @@ class BeliefTreePlanner {
     return s;
   }
 
+  /// Where the time of the parallel batches went (all zero with one thread).
+  const ParallelProfile& parallel_profile() const { return profile_; }
+
   /// Bytes held by the tree, the beliefs, UCB-ST's action arrays and the expander's indices
   /// (what `max_bytes` caps).
   std::size_t memory_bytes() const {
@@ -362,6 +430,31 @@ class BeliefTreePlanner {
   const SolverParams& params() const { return params_; }
 
  private:
+  /// One propagation of a parallel batch (`explore_in_batches`): a fresh Explore step, or
+  /// the next action of a replay under way.
+  struct ProposedStep {
+    enum Kind : std::uint8_t { fresh, skip, extend, replay_first, replay_next, replay_ended };
+    Kind kind = fresh;
+    bool local = false;
+    NodeId node = 0;
+    NodeId witness = no_id;     ///< a replay's: the node whose action is applied
+    ActionId followed = no_id;  ///< a replay's: that action
+    std::uint32_t replay = 0;   ///< replay_next: which replay (`replay_budget_`)
+    std::uint64_t seed = 0;     ///< fresh: its generator's seed
+    Control u = Control::Zero();
+    std::uint32_t max_steps = 0;
+    Propagated<State> end{};
+    Statistics counts;  ///< the propagation's counters, added to the solver's in order
+  };
+  /// A replay's next node to grow (next batch): an outcome of the action that replayed
+  /// `followed`; its witness is chosen in the parallel phase, as `replay_outcomes` does.
+  struct PendingReplay {
+    NodeId node;
+    ActionId followed;
+    std::uint32_t replay;
+    bool local;
+  };
+
   /// An expander that takes index knobs gets the approximation; any other, the dynamics alone.
   static E make_expander(const D& dynamics, const SolverParams& params) {
     if constexpr (std::constructible_from<E, const D&, SpatialIndexParams>)
@@ -401,7 +494,14 @@ class BeliefTreePlanner {
       refresh_value();
       return any_expandable();
     }
-    for (std::size_t j = 0; j < params_.k && expander_.size() > 0; ++j) {
+    bool batched = false;
+    if constexpr (parallel_capable) {
+      if (pool_) {
+        explore_in_batches(deadline);
+        batched = true;
+      }
+    }
+    for (std::size_t j = 0; !batched && j < params_.k && expander_.size() > 0; ++j) {
       explore_once();
       if (tree_.num_nodes() >= node_cap_) break;
       // the clock is read every 32 steps: a time limit holds to well under a millisecond
@@ -409,6 +509,181 @@ class BeliefTreePlanner {
     }
     refresh_value();
     return true;
+  }
+
+  /// The k Explore steps of an iteration on several threads, `parallel_batch` at a time.
+  /// Each fresh step of a batch gets a generator of its own, seeded in order from the
+  /// planner's; all of a batch's steps pick their node and propagate their control on the
+  /// tree as the batch found it, in parallel (nothing is written but the step's own record),
+  /// then join the tree in order on this thread. Each step thus depends on the seed and its
+  /// place alone, never on the thread that ran it. A step whose node reached value 1 earlier
+  /// in its batch is skipped, as one that reached it since it was filed. A replay advances one
+  /// action per outcome and batch: its actions of the next level join the next batch (those
+  /// left at the end of an iteration, the next iteration's first batch), up to
+  /// `max_replay_steps` in all, as sequential replays.
+  void explore_in_batches(std::chrono::steady_clock::time_point deadline) requires
+      parallel_capable {
+    flush_inserts();  // the root's, filed by `reset`
+    for (std::size_t done = 0; done < params_.k && expander_.size() > 0;) {
+      const std::size_t fresh = std::min(SolverParams::parallel_batch, params_.k - done);
+      steps_.clear();
+      queue_pending_replays();
+      for (std::size_t j = 0; j < fresh; ++j) {
+        ProposedStep& p = steps_.emplace_back();
+        p.seed = rng_();
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      pool_->for_each(steps_.size(), [this](std::size_t j) { propose(steps_[j]); });
+      const auto t1 = std::chrono::steady_clock::now();
+      bool full = false;
+      for (const ProposedStep& p : steps_) {
+        take(p);
+        if ((full = tree_.num_nodes() >= node_cap_)) break;
+      }
+      const auto t2 = std::chrono::steady_clock::now();
+      flush_inserts();
+      const auto t3 = std::chrono::steady_clock::now();
+      profile_.parallel_seconds += std::chrono::duration<double>(t1 - t0).count();
+      profile_.serial_seconds += std::chrono::duration<double>(t2 - t1).count();
+      profile_.insert_seconds += std::chrono::duration<double>(t3 - t2).count();
+      ++profile_.batches;
+      done += fresh;
+      if (full || t3 >= deadline) return;
+    }
+  }
+
+  /// The batch's new nodes join the expander's indices and its new witnesses theirs, each
+  /// index on one thread, in the order they were filed (so the same as one by one).
+  void flush_inserts() {
+    const auto for_each = [this](std::size_t n, auto&& body) { pool_->for_each(n, body); };
+    if constexpr (DeferringExpander<E>) expander_.flush_inserts(for_each);
+    for_each_group(
+        witness_waiting_, [](const WaitingWitness& w) { return w.mode; }, for_each,
+        [this](const WaitingWitness* first, const WaitingWitness* last) {
+          for (const WaitingWitness* w = first; w != last; ++w)
+            witnesses_[w->mode].insert(compact(tree_.node(w->node).data.x), w->node);
+        });
+    witness_waiting_.clear();
+  }
+
+  /// The pending replay nodes become the first steps of the batch (in the order they were
+  /// filed); replays out of budget end, and the budgets of the rest are renumbered densely.
+  void queue_pending_replays() {
+    renumber_.assign(replay_budget_.size(), no_id);
+    std::vector<std::uint32_t> budgets;
+    for (const PendingReplay& r : pending_replays_) {
+      if (replay_budget_[r.replay] == 0 || !expandable(r.node)) continue;
+      if (renumber_[r.replay] == no_id) {
+        renumber_[r.replay] = static_cast<std::uint32_t>(budgets.size());
+        budgets.push_back(replay_budget_[r.replay]);
+      }
+      ProposedStep& p = steps_.emplace_back();
+      p.kind = ProposedStep::replay_next;
+      p.local = r.local;
+      p.node = r.node;
+      p.followed = r.followed;
+      p.replay = renumber_[r.replay];
+    }
+    replay_budget_ = std::move(budgets);
+    pending_replays_.clear();
+  }
+
+  /// The parallel half of a batch's step: reads the tree, the beliefs and the indices, writes
+  /// only `p`.
+  void propose(ProposedStep& p) const requires parallel_capable {
+    const auto run = [&] {
+      p.end = propagate(problem_.dynamics, problem_.model, tree_.node(p.node).data, p.u,
+                        p.max_steps, params_.dt, p.counts);
+    };
+    if (p.kind == ProposedStep::replay_next) {
+      // Follow the outcome of the replayed action that reached the same mode, if it holds
+      // more, else the nearest better witness of the node's own mode (as `replay_outcomes`).
+      const auto mode = find_mode(p.node);
+      NodeId next = no_id;
+      const auto [w0, w1] = tree_.children(p.followed);
+      for (NodeId v = w0; v < w1 && next == no_id && mode; ++v)
+        if (find_mode(v) == mode &&
+            tree_.node(v).value.value > tree_.node(p.node).value.value + 1e-12)
+          next = v;
+      if (next == no_id) next = nearest_better_witness(p.node);
+      p.followed = next == no_id ? no_id : tree_.node(next).best;
+      if (p.followed == no_id) {
+        p.kind = ProposedStep::replay_ended;
+        return;
+      }
+      p.witness = next;
+      p.u = tree_.action(p.followed).data.u;
+      p.max_steps = tree_.action(p.followed).data.steps;
+      return run();
+    }
+    Rng rng(p.seed);
+    const ExpanderPick pick = expander_.pick(rng, sampler_);
+    p.node = pick.id;
+    p.local = pick.local;
+    p.kind = ProposedStep::skip;
+    if (!improvable(p.node)) return;
+    if constexpr (Selection::bandit) {
+      if (params_.replay > 0 && rng.uniform01() < params_.replay) {
+        const NodeId z = nearest_better_witness(p.node);
+        if (z != no_id) {
+          p.witness = z;
+          p.followed = tree_.node(z).best;
+          if (p.followed == no_id) return;
+          p.u = tree_.action(p.followed).data.u;
+          p.max_steps = tree_.action(p.followed).data.steps;
+          p.kind = ProposedStep::replay_first;
+          return run();
+        }
+      }
+    }
+    p.u = sampler_.sample_control(rng);
+    p.max_steps = steps_for(sampler_.sample_duration(rng, params_.t_prop), params_.dt);
+    p.kind = ProposedStep::extend;
+    run();
+  }
+
+  /// The serial half: the step joins the tree; a replay files its next actions.
+  void take(const ProposedStep& p) {
+    stats_.integration_steps += p.counts.integration_steps;
+    stats_.non_finite += p.counts.non_finite;
+    stats_.truncated += p.counts.truncated;
+    stats_.zero_length += p.counts.zero_length;
+    std::uint32_t replay = p.replay;
+    switch (p.kind) {
+      case ProposedStep::fresh:
+      case ProposedStep::skip:
+        ++stats_.skipped;
+        return;
+      case ProposedStep::extend:
+        if (!improvable(p.node)) {
+          ++stats_.skipped;
+          return;
+        }
+        attach(p.node, p.u, p.end, p.local);
+        return;
+      case ProposedStep::replay_first:
+        // The witness must still hold more than the node, whose value may have risen.
+        if (!improvable(p.node) ||
+            !(tree_.node(p.witness).value.value > tree_.node(p.node).value.value + 1e-12)) {
+          ++stats_.skipped;
+          return;
+        }
+        ++stats_.replays;
+        replay = static_cast<std::uint32_t>(replay_budget_.size());
+        replay_budget_.push_back(max_replay_steps - 1);
+        break;
+      case ProposedStep::replay_next:
+        if (replay_budget_[replay] == 0) return;  // spent earlier in this batch
+        --replay_budget_[replay];
+        break;
+      case ProposedStep::replay_ended:
+        return;
+    }
+    const ActionId a = attach(p.node, p.u, p.end, p.local);
+    if (a == no_id) return;
+    const auto [c0, c1] = tree_.children(a);
+    for (NodeId c = c1; c-- > c0;)
+      if (expandable(c)) pending_replays_.push_back({c, p.followed, replay, p.local});
   }
 
   void refresh_value() {
@@ -471,10 +746,18 @@ class BeliefTreePlanner {
   /// and files the new nodes with the expander. Returns the action, or no_id when the
   /// propagation was discarded.
   ActionId extend(NodeId n, const Control& u, std::uint32_t max_steps, bool local) {
+    return attach(n, u,
+                  propagate(problem_.dynamics, problem_.model, tree_.node(n).data, u, max_steps,
+                            params_.dt, stats_),
+                  local);
+  }
+
+  /// The rest of `extend`, from the end of the propagation: the action, its outcomes, the
+  /// backup and the new nodes' filing.
+  ActionId attach(NodeId n, const Control& u, const Propagated<State>& end, bool local) {
     const BeliefNode<State> from = tree_.node(n).data;
     auto& model = problem_.model;
-    const auto [x, occupancy, observations, steps, from_occupancy] =
-        propagate(problem_.dynamics, model, from, u, max_steps, params_.dt, stats_);
+    const auto& [x, occupancy, observations, steps, from_occupancy] = end;
     if (steps == 0) return no_id;
     ++stats_.expansions;
 
@@ -543,11 +826,33 @@ class BeliefTreePlanner {
         ++stats_.witnesses;
         const std::uint32_t m = mode_of(n);
         while (witnesses_.size() <= m) witnesses_.emplace_back(WitnessIndex(metric_));
-        witnesses_[m].insert(compact(node.data.x), n);
+        if (pool_)
+          witness_waiting_.push_back({m, n});  // `flush_inserts` files it
+        else
+          witnesses_[m].insert(compact(node.data.x), n);
       }
       if (node.parent == no_id) return;
       n = tree_.action(node.parent).parent;
     }
+  }
+
+  /// The mode of node n if it has one yet (`mode_of` without creating it: thread-safe).
+  std::optional<std::uint32_t> find_mode(NodeId n) const {
+    const auto& d = tree_.node(n).data;
+    const auto it = mode_of_.find(ModeKey{d.belief, problem_.model.occupancy(d.x)});
+    if (it == mode_of_.end()) return std::nullopt;
+    return it->second;
+  }
+
+  /// `better_witness(n)` without creating n's mode: safe on several threads.
+  NodeId nearest_better_witness(NodeId n) const {
+    const auto mode = find_mode(n);
+    if (!mode) return no_id;
+    const std::uint32_t m = *mode;
+    const auto& d = tree_.node(n).data;
+    if (m >= witnesses_.size() || witnesses_[m].empty()) return no_id;
+    const NodeId z = witnesses_[m].nearest(compact(d.x));
+    return tree_.node(z).value.value > tree_.node(n).value.value + 1e-12 ? z : no_id;
   }
 
   /// The witness of n's mode nearest to n, if it holds more than n; else no_id.
@@ -582,20 +887,28 @@ class BeliefTreePlanner {
       --budget;
       const ActionId a = extend(m, tree_.action(best).data.u, tree_.action(best).data.steps, local);
       if (a == no_id) continue;
-      const auto [c0, c1] = tree_.children(a);
-      const auto [w0, w1] = tree_.children(best);
-      for (NodeId c = c1; c-- > c0;) {  // pushed last to first: the first outcome goes first
-        if (!expandable(c)) continue;
-        const std::uint32_t mc = mode_of(c);
-        NodeId next = no_id;
-        for (NodeId v = w0; v < w1 && next == no_id; ++v)
-          if (mode_of(v) == mc && tree_.node(v).value.value > tree_.node(c).value.value + 1e-12)
-            next = v;
-        if (next == no_id) next = better_witness(c);
-        if (next != no_id) replay_stack_.push_back({c, next});
-      }
+      replay_outcomes(a, best, replay_stack_);
     }
     return true;
+  }
+
+  /// The replay's next pairs (node to grow, witness to follow) after action `a` replayed
+  /// action `followed`: each outcome of a that can still grow follows the outcome of
+  /// `followed` that reached the same mode, if that one holds more, else the nearest better
+  /// witness of its own mode. Appended last outcome first (a stack then pops the first first).
+  void replay_outcomes(ActionId a, ActionId followed, std::vector<std::pair<NodeId, NodeId>>& out) {
+    const auto [c0, c1] = tree_.children(a);
+    const auto [w0, w1] = tree_.children(followed);
+    for (NodeId c = c1; c-- > c0;) {
+      if (!expandable(c)) continue;
+      const std::uint32_t mc = mode_of(c);
+      NodeId next = no_id;
+      for (NodeId v = w0; v < w1 && next == no_id; ++v)
+        if (mode_of(v) == mc && tree_.node(v).value.value > tree_.node(c).value.value + 1e-12)
+          next = v;
+      if (next == no_id) next = better_witness(c);
+      if (next != no_id) out.push_back({c, next});
+    }
   }
 
   static CompactState<D> compact(const State& x) { return x.template cast<float>(); }
@@ -638,6 +951,18 @@ class BeliefTreePlanner {
   static constexpr std::uint64_t max_uncounted_empty = 1000;
   std::size_t node_cap_ = std::numeric_limits<std::size_t>::max();
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+
+  std::vector<ProposedStep> steps_;
+  std::vector<PendingReplay> pending_replays_;  ///< for the next batch, in order
+  std::vector<std::uint32_t> replay_budget_;    ///< per replay under way: actions it may add
+  std::vector<NodeId> renumber_;
+  struct WaitingWitness {
+    std::uint32_t mode;
+    NodeId node;
+  };
+  std::vector<WaitingWitness> witness_waiting_;
+  std::unique_ptr<WorkerPool> pool_;  ///< threads >= 2 only
+  ParallelProfile profile_;
 };
 
 /// \brief SaBPI: Sampling-based Bandit-guided Policy Iteration, Algorithms 1-3 of the paper:
