@@ -9,6 +9,7 @@
 #   quality.docs_outputs     the deterministic command outputs quoted in the docs are current
 #   quality.viz_layer        only the umbrella includes viz/; viz/ includes no tool header
 #   quality.sanitizers       a nested ASan+UBSan build (<build>/sanitize) runs the doctest suite
+#   quality.tsan             a nested ThreadSanitizer build (<build>/tsan) runs tests/parallel
 #   quality.doxygen          the API reference (the `docs` target) builds without a warning
 set(_strict -std=c++20 -Wall -Wextra -Wpedantic -Werror -fdiagnostics-color=never)
 set(_includes "-I${PROJECT_SOURCE_DIR}/include")
@@ -77,6 +78,17 @@ add_test(NAME quality.sanitizers
 # It runs its own `-j2` build and ctest, so it takes both of CI's cores.
 set_tests_properties(quality.sanitizers PROPERTIES LABELS "quality;sanitizers" PROCESSORS 2
                                                    TIMEOUT 1500)
+
+# ThreadSanitizer on the tests that run the solvers on several threads (tests/parallel), in a
+# nested build of that one test executable (<build>/tsan): ThreadSanitizer cannot share a build
+# with AddressSanitizer, and the rest of the suite runs on one thread.
+add_test(NAME quality.tsan
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "-DBINARY_DIR=${PROJECT_BINARY_DIR}/tsan" "-DGENERATOR=${CMAKE_GENERATOR}"
+                 "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}" "-DCXX=${CMAKE_CXX_COMPILER}"
+                 -DSANITIZER=thread -DTARGET=test_parallel -DLABEL=parallel
+                 -P "${PROJECT_SOURCE_DIR}/cmake/RunSanitizers.cmake")
+set_tests_properties(quality.tsan PROPERTIES LABELS "quality;sanitizers" PROCESSORS 2 TIMEOUT 900)
 
 # The documentation stands alone: no citation of the design notes or the paper's source file.
 add_test(NAME quality.docs_standalone

@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: MIT
+// Parallel Explore steps (SolverParams::threads): the worker pool itself, and that a solve on
+// several threads is reproducible (the same seed and any thread count from 2 on give the same
+// tree, policy and value, run after run), sound, and convergent. Built and run under
+// ThreadSanitizer too (quality.tsan).
+
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../sanitized.hpp"
+#include "sabpi/baselines/tree_baselines.hpp"
+#include "sabpi/benchmarks/door_key.hpp"
+#include "sabpi/benchmarks/fire_detection.hpp"
+#include "sabpi/benchmarks/fork.hpp"
+#include "sabpi/benchmarks/rock_sample.hpp"
+#include "sabpi/evaluation/monte_carlo.hpp"
+#include "sabpi/expander/est_expander.hpp"
+#include "sabpi/parallel/worker_pool.hpp"
+#include "sabpi/solver/sabpi.hpp"
+
+namespace {
+
+#if defined(__SANITIZE_THREAD__)
+constexpr bool thread_sanitized = true;
+#else
+constexpr bool thread_sanitized = false;
+#endif
+/// Solves are 5 to 15 times slower under either sanitizer.
+constexpr bool slow_build = sabpi::test::sanitized || thread_sanitized;
+
+/// Everything a solve produced that must not depend on the thread count.
+struct Outcome {
+  double value;
+  std::size_t nodes;
+  std::size_t actions;
+  std::size_t beliefs;
+  std::uint64_t expansions;
+  std::uint64_t replays;
+  std::uint64_t integration_steps;
+  std::vector<double> states;  ///< every tree node's state, in node order
+  std::vector<double> policy;  ///< the policy's controls and states, in its order
+  bool operator==(const Outcome&) const = default;
+};
+
+template <class Planner>
+Outcome outcome_of(const Planner& planner) {
+  Outcome o{planner.value(), 0, 0, 0, 0, 0, 0, {}, {}};
+  const auto s = planner.statistics();
+  o.nodes = s.nodes;
+  o.actions = s.actions;
+  o.beliefs = s.beliefs;
+  o.expansions = s.expansions;
+  o.replays = s.replays;
+  o.integration_steps = s.integration_steps;
+  const auto& tree = planner.tree();
+  for (sabpi::NodeId n = 0; n < tree.num_nodes(); ++n) {
+    const auto& x = tree.node(n).data.x;
+    o.states.insert(o.states.end(), x.data(), x.data() + x.size());
+    o.states.push_back(tree.node(n).data.belief);
+  }
+  const auto policy = planner.policy();
+  for (const auto& node : policy.nodes()) {
+    o.policy.insert(o.policy.end(), node.x.data(), node.x.data() + node.x.size());
+    o.policy.insert(o.policy.end(), node.u.data(), node.u.data() + node.u.size());
+    o.policy.push_back(node.steps);
+  }
+  return o;
+}
+
+template <template <class...> class Planner, class P>
+Outcome solve(P problem, unsigned threads, std::uint64_t seed, std::uint64_t iterations) {
+  sabpi::SolverParams params;
+  params.threads = threads;
+  params.seed = seed;
+  Planner<typename P::DynamicsType, typename P::ModelType> planner(std::move(problem), params);
+  sabpi::Limits limits;
+  limits.iterations = iterations;
+  planner.solve(limits);
+  return outcome_of(planner);
+}
+
+template <class D, class M>
+using SaBPI = sabpi::SaBPI<D, M>;
+template <class D, class M>
+using Rrt = sabpi::KinodynamicRrt<D, M>;
+template <class D, class M>
+using SaBRS = sabpi::SaBRS<D, M>;
+
+/// Threads 2 and 4, each twice: four equal outcomes (and a tree that grew).
+template <template <class...> class Planner, class Make>
+void check_reproducible(const Make& make, std::uint64_t iterations) {
+  const Outcome first = solve<Planner>(make(), 2, 7, iterations);
+  CHECK(first.nodes > 1);
+  CHECK(solve<Planner>(make(), 2, 7, iterations) == first);
+  CHECK(solve<Planner>(make(), 4, 7, iterations) == first);
+  CHECK(solve<Planner>(make(), 4, 7, iterations) == first);
+}
+
+/// The policy's exact value, and a Monte-Carlo estimate of its success within 4 standard errors.
+template <class Planner>
+void check_sound(const Planner& planner, std::uint64_t seed) {
+  const auto policy = planner.policy();
+  CHECK(policy.value() == doctest::Approx(planner.value()).epsilon(1e-12));
+  const auto mc = sabpi::evaluate_policy(planner.problem().dynamics, planner.problem().model,
+                                         policy, sabpi::test::monte_carlo_runs, sabpi::Rng(seed));
+  CHECK(mc.mismatches == 0);
+  CHECK(std::abs(mc.success_rate - planner.value()) <= 4 * mc.standard_error + 1e-9);
+}
+
+}  // namespace
+
+TEST_SUITE("parallel") {
+  TEST_CASE("the worker pool calls every index once, on any number of threads") {
+    for (unsigned threads : {1U, 2U, 4U}) {
+      sabpi::WorkerPool pool(threads);
+      CHECK(pool.size() == threads);
+      for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{3}, std::size_t{1000}}) {
+        for (int round = 0; round < 50; ++round) {
+          std::vector<std::atomic<int>> calls(n);
+          pool.for_each(n, [&](std::size_t i) { calls[i].fetch_add(1); });
+          for (std::size_t i = 0; i < n; ++i) REQUIRE(calls[i].load() == 1);
+        }
+      }
+    }
+  }
+
+  TEST_CASE("the worker pool rethrows the exception of the smallest index, and goes on") {
+    sabpi::WorkerPool pool(3);
+    for (int round = 0; round < 20; ++round) {
+      try {
+        pool.for_each(200, [](std::size_t i) {
+          if (i % 50 == 17) throw std::runtime_error("index " + std::to_string(i));
+        });
+        FAIL("no exception");
+      } catch (const std::runtime_error& e) {
+        CHECK(std::string(e.what()) == "index 17");
+      }
+      std::atomic<std::size_t> sum{0};
+      pool.for_each(100, [&](std::size_t i) { sum.fetch_add(i); });
+      CHECK(sum.load() == 4950);
+    }
+  }
+
+  TEST_CASE("for_each_group keeps each group's order and visits every group once") {
+    std::vector<std::pair<int, int>> items;  // (group, order within it)
+    for (int i = 0; i < 300; ++i) items.push_back({(i * 7) % 5, i});
+    sabpi::WorkerPool pool(2);
+    std::vector<std::atomic<int>> visits(5);
+    std::atomic<bool> ordered{true};
+    sabpi::for_each_group(
+        items, [](const auto& item) { return item.first; },
+        [&](std::size_t n, auto&& body) { pool.for_each(n, body); },
+        [&](const std::pair<int, int>* first, const std::pair<int, int>* last) {
+          visits[first->first].fetch_add(1);
+          for (const auto* it = first; it != last; ++it) {
+            if (it->first != first->first) ordered = false;
+            if (it != first && it[-1].second >= it->second) ordered = false;
+          }
+        });
+    CHECK(ordered.load());
+    for (auto& v : visits) CHECK(v.load() == 1);
+  }
+
+  TEST_CASE("threads 2 and 4 grow the same SaBPI tree, policy and value, run after run") {
+    const std::uint64_t iterations = slow_build ? 2 : 6;
+    SUBCASE("rock-sample") {
+      check_reproducible<SaBPI>([] { return sabpi::rock_sample(); }, iterations);
+    }
+    SUBCASE("fire-detection") {
+      check_reproducible<SaBPI>([] { return sabpi::fire_detection(); }, iterations);
+    }
+    SUBCASE("door-key") {
+      check_reproducible<SaBPI>([] { return sabpi::door_key(); }, iterations);
+    }
+    SUBCASE("fork") {
+      check_reproducible<SaBPI>([] { return sabpi::fork(); }, iterations);
+    }
+  }
+
+  TEST_CASE("the tree baselines are reproducible on several threads too") {
+    const std::uint64_t iterations = slow_build ? 2 : 6;
+    check_reproducible<Rrt>([] { return sabpi::door_key(); }, iterations);
+    check_reproducible<SaBRS>([] { return sabpi::fork(); }, iterations);
+  }
+
+  TEST_CASE("one solve continued equals one solve of the sum of its budgets, on two threads") {
+    sabpi::SolverParams params;
+    params.threads = 2;
+    sabpi::SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> a(
+        sabpi::rock_sample(), params),
+        b(sabpi::rock_sample(), params);
+    sabpi::Limits five, ten;
+    five.iterations = 5;
+    ten.iterations = 10;
+    a.solve(five);
+    a.solve(five);
+    b.solve(ten);
+    CHECK(outcome_of(a) == outcome_of(b));
+  }
+
+  TEST_CASE("values on several threads are sound: exact, and Monte-Carlo agrees") {
+    sabpi::SolverParams params;
+    params.threads = 2;
+    sabpi::Limits limits;
+    limits.iterations = slow_build ? 4 : 20;
+    sabpi::SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> rock(
+        sabpi::rock_sample(), params);
+    rock.solve(limits);
+    CHECK(rock.value() > 0);
+    check_sound(rock, 11);
+    sabpi::SaBPI<sabpi::ForkDynamics, sabpi::ForkModel<sabpi::ExplicitDfa>> fork(sabpi::fork(),
+                                                                                 params);
+    fork.solve(limits);
+    check_sound(fork, 12);
+  }
+
+  TEST_CASE("on two threads SaBPI still reaches Door-Key's and Fork's optima") {
+    // Door-Key 1.0 and Fork 0.65 (docs/benchmarks.md), as on one thread.
+    sabpi::SolverParams params;
+    params.threads = 2;
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(3, 1); ++seed) {
+      params.seed = seed;
+      sabpi::Limits limits;
+      limits.iterations = 600;
+      limits.optimum = 1.0;
+      sabpi::SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>> door(
+          sabpi::door_key(), params);
+      CHECK(door.solve(limits).reason == sabpi::StopReason::target);
+      limits.optimum = 0.65;
+      sabpi::SaBPI<sabpi::ForkDynamics, sabpi::ForkModel<sabpi::ExplicitDfa>> fork(sabpi::fork(),
+                                                                                   params);
+      CHECK(fork.solve(limits).reason == sabpi::StopReason::optimal);
+    }
+  }
+
+  TEST_CASE("limits hold on several threads") {
+    sabpi::SolverParams params;
+    params.threads = 2;
+    sabpi::SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> solver(
+        sabpi::rock_sample(), params);
+    sabpi::Limits limits;
+    limits.max_nodes = 5000;
+    const auto r = solver.solve(limits);
+    CHECK(r.reason == sabpi::StopReason::nodes);
+    // A batch stops joining the tree once the cap is reached: at most one action's outcomes over.
+    CHECK(solver.statistics().nodes < 5000 + 64);
+    sabpi::Limits time;
+    time.seconds = 0.2;
+    CHECK(solver.solve(time).reason == sabpi::StopReason::time);
+    CHECK(solver.parallel_profile().batches > 0);
+    CHECK(solver.parallel_profile().serial_fraction() > 0);
+    CHECK(solver.parallel_profile().serial_fraction() < 1);
+  }
+
+  TEST_CASE("the EST expander runs on several threads, reproducibly") {
+    using Est = sabpi::EstExpander<sabpi::DoorKeyDynamics>;
+    const auto run = [](unsigned threads) {
+      sabpi::SolverParams params;
+      params.threads = threads;
+      sabpi::SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>,
+                   sabpi::UniformSampler<sabpi::DoorKeyDynamics>, Est>
+          solver(sabpi::door_key(), params);
+      sabpi::Limits limits;
+      limits.iterations = 5;
+      solver.solve(limits);
+      return outcome_of(solver);
+    };
+    CHECK(run(2) == run(3));
+  }
+
+  TEST_CASE("bad thread counts and components that cannot run on threads are refused") {
+    sabpi::SolverParams params;
+    params.threads = sabpi::SolverParams::max_threads + 1;
+    CHECK_THROWS_WITH_AS(params.validate(), doctest::Contains("params.threads"),
+                         sabpi::ValidationError);
+    params.threads = 0;
+    CHECK(params.resolved_threads() >= 1);
+
+    // A sampler whose draws change it cannot be shared by threads.
+    struct CountingSampler : sabpi::UniformSampler<sabpi::DoorKeyDynamics> {
+      using UniformSampler::UniformSampler;
+      std::size_t draws = 0;
+      auto sample_state(sabpi::Rng& rng) {
+        ++draws;
+        return UniformSampler::sample_state(rng);
+      }
+    };
+    using Planner = sabpi::SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>,
+                                 CountingSampler>;
+    static_assert(!Planner::parallel_capable);
+    params.threads = 2;
+    CHECK_THROWS_WITH_AS(Planner(sabpi::door_key(), params), doctest::Contains("params.threads"),
+                         sabpi::ValidationError);
+    params.threads = 1;
+    CHECK_NOTHROW(Planner(sabpi::door_key(), params));
+  }
+}
