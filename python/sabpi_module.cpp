@@ -221,7 +221,7 @@ sabpi::SolverParams solver_params(const AnyProblem& problem, const std::string& 
                                   std::optional<std::uint64_t> seed, std::optional<std::size_t> k,
                                   std::optional<double> c, std::optional<double> t_prop,
                                   std::optional<double> dt, std::optional<double> nn_approximation,
-                                  std::optional<double> replay) {
+                                  std::optional<double> replay, std::optional<unsigned> threads) {
   const auto not_for = [&](bool given, const char* name, const char* why) {
     if (given)
       throw sabpi::cli::UsageError(std::string(name) + " does not apply: algorithm '" + algorithm +
@@ -232,6 +232,7 @@ sabpi::SolverParams solver_params(const AnyProblem& problem, const std::string& 
     not_for(k.has_value(), "k", why);
     not_for(c.has_value(), "c", why);
     not_for(nn_approximation.has_value(), "nn_approximation", why);
+    not_for(threads.has_value(), "threads", "runs on one thread");
   }
   if (algorithm == "rrt") not_for(c.has_value(), "c", "grows the whole tree, no bandit");
   sabpi::SolverParams p = problem.solver_params({});
@@ -242,6 +243,7 @@ sabpi::SolverParams solver_params(const AnyProblem& problem, const std::string& 
   if (dt) p.dt = *dt;
   if (nn_approximation) p.nn_approximation = *nn_approximation;
   if (replay) p.replay = *replay;
+  if (threads) p.threads = *threads;
   return p;
 }
 
@@ -504,18 +506,19 @@ PYBIND11_MODULE(sabpi, m) {
                        std::optional<std::uint64_t> seed, std::optional<std::size_t> k,
                        std::optional<double> c, std::optional<double> t_prop,
                        std::optional<double> dt, std::optional<double> nn_approximation,
-                       std::optional<double> replay) {
+                       std::optional<double> replay, std::optional<unsigned> threads) {
              if (!problem) throw sabpi::cli::UsageError("problem: None is not a problem");
              auto params = solver_params(*problem, algorithm, seed, k, c, t_prop, dt,
-                                         nn_approximation, replay);
+                                         nn_approximation, replay, threads);
              return std::make_unique<PySolver>(std::move(problem), algorithm, params);
            }),
            "problem"_a, "algorithm"_a = "sabpi", "seed"_a = py::none(), "k"_a = py::none(),
            "c"_a = py::none(), "t_prop"_a = py::none(), "dt"_a = py::none(),
-           "nn_approximation"_a = py::none(), "replay"_a = py::none(),
+           "nn_approximation"_a = py::none(), "replay"_a = py::none(), "threads"_a = py::none(),
            "algorithm: 'sabpi' (the default), 'rrt', 'sabrs' or 'mcts'. The parameters default\n"
            "to the problem file's `solver` section, else to seed 1, k 1000, c 0.05, t_prop 1,\n"
-           "dt 0.05, nn_approximation 1, replay 0.25, as in `sabpi plan`.")
+           "dt 0.05, nn_approximation 1, replay 0.25, threads 1, as in `sabpi plan`\n"
+           "(threads: 0 one per core; from 2 on the same tree for any count).")
       .def("solve", &PySolver::solve, "seconds"_a = py::none(), "iterations"_a = py::none(),
            "target"_a = py::none(), "max_nodes"_a = py::none(), "max_memory"_a = py::none(),
            "stop_at_optimum"_a = true, "progress"_a = py::none(),
@@ -539,7 +542,7 @@ PYBIND11_MODULE(sabpi, m) {
                                return py::dict("seed"_a = p.seed, "k"_a = p.k, "c"_a = p.c,
                                                "t_prop"_a = p.t_prop, "dt"_a = p.dt,
                                                "nn_approximation"_a = p.nn_approximation,
-                                               "replay"_a = p.replay);
+                                               "replay"_a = p.replay, "threads"_a = p.threads);
                              })
       .def("__repr__", [](const PySolver& s) {
         return "<sabpi.Solver " + s.algorithm() + " on '" + s.problem()->name() + "', value " +

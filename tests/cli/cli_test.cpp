@@ -196,7 +196,8 @@ TEST_SUITE("cli") {
           Case{"--nn-approximation -1", "--nn-approximation"}, Case{"--env nope", "--env"},
           Case{"--seed -1", "--seed"}, Case{"--iterations -3", "--iterations"},
           Case{"--evaluate 0", "--evaluate"}, Case{"--report xml", "--report"},
-          Case{"--target 2", "--target"}}) {
+          Case{"--target 2", "--target"}, Case{"--threads 5000", "--threads"},
+          Case{"--threads -1", "--threads"}}) {
       std::string args = c.args;
       if (args.find("--env") == std::string::npos) args = "--env door-key " + args;
       if (args.find("--iterations") == std::string::npos) args += " --iterations 1";

@@ -67,6 +67,34 @@ TEST_SUITE("cli") {
     CHECK(k.status == 2);
     CHECK(k.out.find("--k does not apply: --algorithm mcts") != std::string::npos);
     CHECK(run("plan --env fork --algorithm rrt --c 0.5 --iterations 1 -q 2>/dev/null").status == 2);
+    const Run threads = run("plan --env fork --algorithm mcts --threads 2 --iterations 1 -q 2>&1");
+    CHECK(threads.status == 2);
+    CHECK(threads.out.find("--threads does not apply: --algorithm mcts") != std::string::npos);
+  }
+
+  TEST_CASE("plan --threads: any count from 2 on gives the same solve, 1 and 2 are both sound") {
+    if (!have_cli()) return;
+    const auto json = [](const std::string& args) {
+      const Run r = run("plan --env rock-sample --iterations 6 --report json -q " + args);
+      REQUIRE(r.status == 0);
+      return r.out;
+    };
+    const auto field = [](const std::string& out, const std::string& key) {
+      const auto at = out.find("\"" + key + "\":");
+      REQUIRE(at != std::string::npos);
+      return out.substr(at, out.find(',', at) - at);
+    };
+    const std::string two = json("--threads 2"), three = json("--threads 3");
+    CHECK(field(two, "threads") == "\"threads\":2");
+    CHECK(field(three, "threads") == "\"threads\":3");
+    for (const char* key : {"value", "nodes", "expansions", "beliefs", "policy_nodes"})
+      CHECK(field(two, key) == field(three, key));
+    CHECK(field(json("--threads 1"), "threads") == "\"threads\":1");
+    // The text report names the thread count when it is not 1.
+    const Run text = run("plan --env fork --iterations 2 --threads 2 -q");
+    CHECK(text.out.find(", threads 2)") != std::string::npos);
+    const Run evaluated = run("plan --env fork --iterations 20 --threads 2 --evaluate 2000 -q");
+    CHECK(evaluated.status == 0);  // status 1 if Monte Carlo left the policy
   }
 
   TEST_CASE("plan: a bad output path fails before anything is replaced") {

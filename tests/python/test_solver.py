@@ -105,6 +105,8 @@ def test_progress_is_reported_once_per_iteration_and_its_exception_stops_the_sol
     ({"algorithm": "prm"}, r"unknown algorithm 'prm'"),
     ({"algorithm": "mcts", "k": 10}, r"k does not apply: algorithm 'mcts'"),
     ({"algorithm": "rrt", "c": 1.0}, r"c does not apply: algorithm 'rrt'"),
+    ({"algorithm": "mcts", "threads": 2}, r"threads does not apply: algorithm 'mcts'"),
+    ({"threads": 5000}, r"params.threads = 5000: must be at most 1024"),
 ])
 def test_bad_parameters_are_value_errors_naming_the_field(kwargs, message):
     with pytest.raises(ValueError, match=message):
@@ -172,3 +174,16 @@ def test_a_solve_in_another_thread_runs_and_the_solver_refuses_to_race():
     t.join()
     assert results[0].reason == "iterations" and all(inside)
     assert s.statistics["iterations"] == 3
+
+
+def test_threads_give_the_tools_solve_and_the_same_for_any_count_from_two(tool):
+    expected = plan(tool, "--env", "fork", "--seed", "3", "--iterations", "8", "--threads", "2")
+    results = []
+    for threads in (2, 3):
+        solver = sabpi.Solver(sabpi.benchmark("fork"), seed=3, threads=threads)
+        assert solver.params["threads"] == threads
+        results.append(solver.solve(iterations=8))
+        assert solver.value == solver.policy().value
+    assert results[0].value == results[1].value == expected["value"]
+    assert results[0].statistics == results[1].statistics
+    assert results[0].statistics["nodes"] == expected["nodes"]

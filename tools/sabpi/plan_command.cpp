@@ -199,6 +199,7 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     j["t_prop"] = opt.params.t_prop;
     j["dt"] = opt.params.dt;
     j["nn_approximation"] = opt.params.nn_approximation;
+    j["threads"] = opt.params.resolved_threads();
     j["target"] = opt.target;
     j["optimum"] = std::isnan(limits.optimum) ? nlohmann::ordered_json(nullptr)
                                               : nlohmann::ordered_json(limits.optimum);
@@ -229,7 +230,10 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     std::cout << "env          " << opt.env << '\n'
               << "algorithm    " << opt.algorithm << " (seed " << opt.seed << ", k " << p.k
               << ", c " << number(p.c) << ", t_prop " << number(p.t_prop) << ", dt " << number(p.dt)
-              << ", nn_approximation " << number(p.nn_approximation) << ")\n"
+              << ", nn_approximation " << number(p.nn_approximation)
+              << (p.resolved_threads() > 1 ? ", threads " + std::to_string(p.resolved_threads())
+                                           : std::string())
+              << ")\n"
               << "value        " << number(result.value, 9)
               << " (exact success probability of the policy under the model)\n"
               << "upper bound  " << number(upper_bound, 9)
@@ -343,6 +347,12 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                   "the Explore step's node may be up to 1 + this times farther than the nearest "
                   "(>= 0; 0: exact nearest neighbour)")
       ->default_str(number(defaults.nn_approximation));
+  cmd->add_option("--threads", opt->params.threads,
+                  "threads for the Explore steps (0: one per core). From 2 on, each iteration's "
+                  "steps run in batches on all threads and join the tree in a fixed order: any "
+                  "count from 2 on gives the same tree, which differs from 1's (docs/parallel.md)")
+      ->check(CLI::Range(0U, sabpi::SolverParams::max_threads))
+      ->default_str(std::to_string(defaults.threads));
   cmd->add_option("--target", opt->target,
                   "stop once the value reaches this; a built-in benchmark whose oracle bound is "
                   "known to be reached (door-key, and fork and rock-sample with the paper's "
@@ -404,6 +414,7 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       not_for("--k", why);
       not_for("--c", why);
       not_for("--nn-approximation", why);
+      not_for("--threads", "--algorithm mcts runs on one thread");
     }
     if (opt->algorithm == "rrt") not_for("--c", "--algorithm rrt grows the whole tree, no bandit");
     opt->params.seed = opt->seed;
