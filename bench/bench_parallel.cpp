@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+// sabpi-bench: main
+// Parallel SaBPI (SolverParams::threads): Explore steps per second and time to 0.99 of the
+// converged value, for 1, 2, 4, ... threads up to the machine's cores, on every benchmark,
+// with the speed-up against one thread measured in the same run.
+//
+// Each (problem, seed, thread count) solves for --seconds of wall time (seeds are solver seeds
+// on the problem's default prior). "Explore steps per second" is the solve's expansions (steps
+// that added an action) over its seconds. The converged value of a problem is the highest final
+// value of all its runs in this benchmark (every run is anytime, and the longest budget is the
+// same for all); a run's time to 0.99 is when its value first reached 0.99 times that, from the
+// progress callback, or missing when it did not within the budget. The runs alternate thread
+// counts seed by seed, so that a change of machine load hits all counts alike.
+//
+// The serial fraction is measured, not assumed: the solver times the parallel part of its
+// batches (picking and propagating on all threads), the serial part (joining the tree on one)
+// and the index inserts (one thread per index). `serial_work` is the serial part's share of the
+// work, the parallel part counted at its thread count: serial / (serial + threads x parallel),
+// inserts counted serial (they spread over as many threads as a batch touches indices, often
+// two to ten). Amdahl's bound for n threads is then 1 / (serial_work + (1 - serial_work) / n).
+//
+// Usage: bench_parallel [--problems door-key,fork,rock-sample,fire-detection] [--seeds 3]
+//                       [--seconds 5] [--threads 1,2,...]   (default: 1, 2, 4, ... up to cores)
+// Prints one JSON object per (problem, thread count), one per line, then a Markdown table.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <sabpi/benchmarks/door_key.hpp>
+#include <sabpi/benchmarks/fire_detection.hpp>
+#include <sabpi/benchmarks/fork.hpp>
+#include <sabpi/benchmarks/rock_sample.hpp>
+#include <sabpi/solver/sabpi.hpp>
+
+#include "solver_bench.hpp"
+
+namespace {
+
+struct Run {
+  double seconds = 0;
+  double steps_per_second = 0;
+  double final_value = 0;
+  double serial_work = 0;
+  std::vector<std::pair<double, double>> trace;  ///< (seconds, value) at every rise
+};
+
+template <class P>
+Run run(P problem, unsigned threads, std::uint64_t seed, double seconds) {
+  sabpi::SolverParams params;
+  params.threads = threads;
+  params.seed = seed;
+  sabpi::SaBPI<typename P::DynamicsType, typename P::ModelType> solver(std::move(problem), params);
+  sabpi::Limits limits;
+  limits.seconds = seconds;
+  Run out;
+  out.trace.push_back({0, solver.value()});
+  const auto result = solver.solve(limits, [&](const sabpi::Progress& p) {
+    if (p.value > out.trace.back().second) out.trace.push_back({p.seconds, p.value});
+  });
+  out.seconds = result.seconds;
+  out.final_value = result.value;
+  out.steps_per_second = static_cast<double>(result.statistics.expansions) / result.seconds;
+  const auto& profile = solver.parallel_profile();
+  const double serial = profile.serial_seconds + profile.insert_seconds;
+  const double work = serial + threads * profile.parallel_seconds;
+  out.serial_work = work > 0 ? serial / work : 0;
+  return out;
+}
+
+Run run_named(const std::string& name, unsigned threads, std::uint64_t seed, double seconds) {
+  if (name == "door-key") return run(sabpi::door_key(), threads, seed, seconds);
+  if (name == "fork") return run(sabpi::fork(), threads, seed, seconds);
+  if (name == "rock-sample") return run(sabpi::rock_sample(), threads, seed, seconds);
+  if (name == "fire-detection") return run(sabpi::fire_detection(), threads, seed, seconds);
+  throw std::invalid_argument("unknown problem '" + name + "'");
+}
+
+std::optional<double> time_to(const Run& r, double target) {
+  for (const auto& [t, v] : r.trace)
+    if (v >= target - 1e-12) return t;
+  return std::nullopt;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+std::string fixed(double x, int digits) {
+  if (std::isnan(x)) return "-";
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const sabpi::bench::Args args(argc, argv);
+  const auto problems = split(args.str("problems", "door-key,fork,rock-sample,fire-detection"));
+  const auto seeds = static_cast<std::uint64_t>(args.num("seeds", 3));
+  const double seconds = args.num("seconds", 5);
+  std::vector<unsigned> thread_counts;
+  if (args.has("threads")) {
+    for (double t : args.list("threads", {})) thread_counts.push_back(static_cast<unsigned>(t));
+  } else {
+    const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+    for (unsigned t = 1; t <= cores; t *= 2) thread_counts.push_back(t);
+    if (thread_counts.back() != cores) thread_counts.push_back(cores);
+  }
+
+  std::vector<std::string> table;
+  for (const std::string& name : problems) {
+    std::map<unsigned, std::vector<Run>> runs;
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed)
+      for (unsigned t : thread_counts) runs[t].push_back(run_named(name, t, seed, seconds));
+    double converged = 0;
+    for (const auto& [t, rs] : runs)
+      for (const Run& r : rs) converged = std::max(converged, r.final_value);
+    const double target = 0.99 * converged;
+
+    std::map<unsigned, double> rate, reach;
+    for (const auto& [t, rs] : runs) {
+      std::vector<double> rates, times, finals, serial;
+      std::size_t reached = 0;
+      for (const Run& r : rs) {
+        rates.push_back(r.steps_per_second);
+        finals.push_back(r.final_value);
+        serial.push_back(r.serial_work);
+        const auto at = time_to(r, target);
+        // a run that did not reach counts as the budget: the median stays an upper bound then
+        times.push_back(at ? *at : seconds);
+        reached += at.has_value();
+      }
+      rate[t] = median(rates);
+      reach[t] = median(times);
+      const double s = median(serial);
+      const auto amdahl = [&](double n) { return 1 / (s + (1 - s) / n); };
+      nlohmann::ordered_json j;
+      j["problem"] = name;
+      j["threads"] = t;
+      j["seeds"] = seeds;
+      j["seconds"] = seconds;
+      j["steps_per_second"] = rate[t];
+      j["speedup_steps"] = rate[t] / rate[thread_counts.front()];
+      j["converged_value"] = converged;
+      j["time_to_099"] = reach[t];
+      j["reached_099"] = reached;
+      j["speedup_time_to_099"] = reach[thread_counts.front()] / reach[t];
+      j["median_final_value"] = median(finals);
+      j["serial_work"] = s;
+      j["amdahl_16"] = t > 1 ? amdahl(16) : std::nan("");
+      std::cout << j.dump() << std::endl;
+      table.push_back("| " + name + " | " + std::to_string(t) + " | " + fixed(rate[t], 0) + " | " +
+                      fixed(rate[t] / rate[thread_counts.front()], 2) + " | " + fixed(reach[t], 2) +
+                      " (" + std::to_string(reached) + "/" + std::to_string(seeds) + ") | " +
+                      fixed(reach[thread_counts.front()] / reach[t], 2) + " | " +
+                      (t > 1 ? fixed(100 * s, 1) + " % | " + fixed(amdahl(16), 1) : "- | -") +
+                      " |");
+    }
+  }
+  std::cout << "\n| problem | threads | Explore steps/s (median) | speed-up | time to 0.99 "
+               "(median s, runs that reached) | speed-up | serial share of the work | Amdahl "
+               "bound at 16 threads |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& row : table) std::cout << row << '\n';
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "bench_parallel: " << e.what() << '\n';
+  return 2;
+}
