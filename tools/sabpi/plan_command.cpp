@@ -50,6 +50,8 @@ struct PlanOptions {
   std::optional<std::uint64_t> iterations;
   std::optional<double> seconds;
   sabpi::SolverParams params;
+  sabpi::MctsParams mcts;  // --mcts-* (--algorithm mcts only)
+  std::string mcts_rollout, mcts_final;
   double target = 1.0;
   std::size_t evaluate = 0;  // Monte-Carlo runs; 0: no evaluation
   std::optional<std::size_t> max_nodes;
@@ -61,12 +63,15 @@ struct PlanOptions {
   bool quiet = false;
 };
 
-// A ValidationError of SolverParams ("params.t_prop = ...: reason") in terms of the option
-// the user typed ("--t-prop = ...: reason").
+// A ValidationError of SolverParams ("params.t_prop = ...: reason") or MctsParams
+// ("mcts.k_a") in terms of the option the user typed ("--t-prop", "--mcts-k-a").
 sabpi::cli::UsageError as_usage_error(const sabpi::ValidationError& e) {
   std::string option = e.field();
   if (option.rfind("params.", 0) == 0) {
     option = "--" + option.substr(7);
+    std::replace(option.begin(), option.end(), '_', '-');
+  } else if (option.rfind("mcts.", 0) == 0) {
+    option = "--mcts-" + option.substr(5);
     std::replace(option.begin(), option.end(), '_', '-');
   }
   std::string message = e.what();
@@ -102,9 +107,10 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
   const double upper_bound = problem.oracle_upper_bound();
   std::unique_ptr<sabpi::solvers::AnySolver> solver;
   try {
-    solver = problem.make_solver(opt.algorithm, opt.params);
+    solver = problem.make_solver(opt.algorithm, opt.params, opt.mcts);
   } catch (const sabpi::ValidationError& e) {
-    if (e.field().rfind("params.", 0) == 0) throw as_usage_error(e);
+    if (e.field().rfind("params.", 0) == 0 || e.field().rfind("mcts.", 0) == 0)
+      throw as_usage_error(e);
     throw;  // the built-in problem itself is invalid: a bug, status 1
   }
 
@@ -199,6 +205,17 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     j["t_prop"] = opt.params.t_prop;
     j["dt"] = opt.params.dt;
     j["nn_approximation"] = opt.params.nn_approximation;
+    if (opt.algorithm == "mcts") {
+      const sabpi::MctsParams& m = opt.mcts;
+      j["mcts"] = {{"k_a", m.k_a},
+                   {"alpha_a", m.alpha_a},
+                   {"c", m.c},
+                   {"normalise_c", m.normalise_c},
+                   {"rollout_depth", m.rollout_depth},
+                   {"rollout", m.rollout == sabpi::MctsRollout::uniform ? "uniform" : "sticky"},
+                   {"final", m.final_action == sabpi::MctsFinal::mean ? "mean" : "visits"},
+                   {"simulations", m.simulations}};
+    }
     j["target"] = opt.target;
     j["optimum"] = std::isnan(limits.optimum) ? nlohmann::ordered_json(nullptr)
                                               : nlohmann::ordered_json(limits.optimum);
@@ -229,8 +246,17 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     std::cout << "env          " << opt.env << '\n'
               << "algorithm    " << opt.algorithm << " (seed " << opt.seed << ", k " << p.k
               << ", c " << number(p.c) << ", t_prop " << number(p.t_prop) << ", dt " << number(p.dt)
-              << ", nn_approximation " << number(p.nn_approximation) << ")\n"
-              << "value        " << number(result.value, 9)
+              << ", nn_approximation " << number(p.nn_approximation) << ")\n";
+    if (opt.algorithm == "mcts") {
+      const sabpi::MctsParams& m = opt.mcts;
+      std::cout << "mcts         k_a " << number(m.k_a) << ", alpha_a " << number(m.alpha_a)
+                << ", c " << number(m.c) << (m.normalise_c ? " x reward range" : "") << ", rollout "
+                << m.rollout_depth
+                << (m.rollout == sabpi::MctsRollout::uniform ? " uniform" : " sticky") << ", final "
+                << (m.final_action == sabpi::MctsFinal::mean ? "mean" : "visits")
+                << ", simulations " << m.simulations << "\n";
+    }
+    std::cout << "value        " << number(result.value, 9)
               << " (exact success probability of the policy under the model)\n"
               << "upper bound  " << number(upper_bound, 9)
               << " (oracle: a point robot through the same regions, docs/oracle.md)\n"
@@ -343,6 +369,38 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                   "the Explore step's node may be up to 1 + this times farther than the nearest "
                   "(>= 0; 0: exact nearest neighbour)")
       ->default_str(number(defaults.nn_approximation));
+  // MCTS-PW's knobs (docs/baselines.md), named after MctsParams' fields.
+  const sabpi::MctsParams mcts_defaults;
+  cmd->add_option("--mcts-k-a", opt->mcts.k_a,
+                  "mcts: progressive widening, at most k_a (N + 1)^alpha_a actions at a node "
+                  "visited N times (> 0)")
+      ->default_str(number(mcts_defaults.k_a));
+  cmd->add_option("--mcts-alpha-a", opt->mcts.alpha_a, "mcts: the widening exponent, in [0, 1]")
+      ->default_str(number(mcts_defaults.alpha_a));
+  cmd->add_option("--mcts-c", opt->mcts.c, "mcts: UCT exploration constant (finite, >= 0)")
+      ->default_str(number(mcts_defaults.c));
+  cmd->add_option("--mcts-normalise-c", opt->mcts.normalise_c,
+                  "mcts: scale --mcts-c by the range of the rewards seen so far (true/false)")
+      ->default_str(mcts_defaults.normalise_c ? "true" : "false");
+  cmd->add_option("--mcts-rollout-depth", opt->mcts.rollout_depth,
+                  "mcts: controls of a rollout, each of a random duration up to --t-prop")
+      ->check(at_least(0))
+      ->default_str(std::to_string(mcts_defaults.rollout_depth));
+  cmd->add_option("--mcts-rollout", opt->mcts_rollout,
+                  "mcts: uniform: a fresh random control every step; sticky: the previous "
+                  "control kept with probability 3/4")
+      ->check(CLI::IsMember({"uniform", "sticky"}))
+      ->default_str(mcts_defaults.rollout == sabpi::MctsRollout::uniform ? "uniform" : "sticky");
+  cmd->add_option("--mcts-final", opt->mcts_final,
+                  "mcts: the returned policy's action at a node: mean: the highest mean "
+                  "reward; visits: the most visited")
+      ->check(CLI::IsMember({"mean", "visits"}))
+      ->default_str(mcts_defaults.final_action == sabpi::MctsFinal::mean ? "mean" : "visits");
+  cmd->add_option("--mcts-simulations", opt->mcts.simulations,
+                  "mcts: simulations per iteration (an iteration paces progress and "
+                  "--iterations)")
+      ->check(at_least(1))
+      ->default_str(std::to_string(mcts_defaults.simulations));
   cmd->add_option("--target", opt->target,
                   "stop once the value reaches this; a built-in benchmark whose oracle bound is "
                   "known to be reached (door-key, and fork and rock-sample with the paper's "
@@ -406,9 +464,21 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       not_for("--nn-approximation", why);
     }
     if (opt->algorithm == "rrt") not_for("--c", "--algorithm rrt grows the whole tree, no bandit");
+    if (opt->algorithm != "mcts")
+      for (const char* option :
+           {"--mcts-k-a", "--mcts-alpha-a", "--mcts-c", "--mcts-normalise-c",
+            "--mcts-rollout-depth", "--mcts-rollout", "--mcts-final", "--mcts-simulations"})
+        not_for(option, "MCTS-PW's knob, for --algorithm mcts only");
     opt->params.seed = opt->seed;
+    if (!opt->mcts_rollout.empty())
+      opt->mcts.rollout =
+          opt->mcts_rollout == "sticky" ? sabpi::MctsRollout::sticky : sabpi::MctsRollout::uniform;
+    if (!opt->mcts_final.empty())
+      opt->mcts.final_action =
+          opt->mcts_final == "visits" ? sabpi::MctsFinal::visits : sabpi::MctsFinal::mean;
     try {
       opt->params.validate();
+      opt->mcts.validate();
     } catch (const sabpi::ValidationError& e) {
       throw as_usage_error(e);
     }

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include <sabpi/baselines/mcts_pw.hpp>
 #include <sabpi/evaluation/monte_carlo.hpp>
 #include <sabpi/solver/belief_tree.hpp>
 #include <sabpi/solver/sabpi.hpp>
@@ -99,10 +100,16 @@ class AnyProblem {
   /// The solver parameters the problem fixes (a problem file's `solver` section) over `base`.
   virtual SolverParams solver_params(SolverParams base) const = 0;
 
-  /// A solver of `algorithm` ("sabpi", "rrt", "sabrs", "mcts"). Throws UsageError for
-  /// another name, ValidationError for bad parameters.
+  /// A solver of `algorithm` ("sabpi", "rrt", "sabrs", "mcts"); `mcts` is read by "mcts"
+  /// only. Throws UsageError for another name, ValidationError for bad parameters.
   virtual std::unique_ptr<AnySolver> make_solver(std::string_view algorithm,
-                                                 const SolverParams& params) const = 0;
+                                                 const SolverParams& params,
+                                                 const MctsParams& mcts) const = 0;
+  /// The same with MCTS-PW's default knobs.
+  std::unique_ptr<AnySolver> make_solver(std::string_view algorithm,
+                                         const SolverParams& params) const {
+    return make_solver(algorithm, params, MctsParams{});
+  }
   /// Reads a policy JSON document made for this problem. Throws UsageError (naming the JSON
   /// path) for a malformed one or one made for another problem.
   virtual std::unique_ptr<AnyPolicy> policy_from_json(const std::string& text) const = 0;

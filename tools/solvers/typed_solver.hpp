@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -69,8 +70,9 @@ class TypedPolicy final : public AnyPolicy {
 template <class Solver, class D, class M>
 class TypedSolver final : public AnySolver {
  public:
-  TypedSolver(std::shared_ptr<const TypedProblem<D, M>> problem, const SolverParams& params)
-      : solver_(problem->problem(), params), problem_(std::move(problem)) {}
+  TypedSolver(std::shared_ptr<const TypedProblem<D, M>> problem, const SolverParams& params,
+              const MctsParams& mcts)
+      : solver_(make(problem->problem(), params, mcts)), problem_(std::move(problem)) {}
 
   SolveResult solve(const Limits& limits,
                     const std::function<void(const Progress&)>& progress) override {
@@ -83,6 +85,14 @@ class TypedSolver final : public AnySolver {
   }
 
  private:
+  static Solver make(const Problem<D, M>& problem, const SolverParams& params,
+                     const MctsParams& mcts) {
+    if constexpr (std::is_same_v<Solver, MctsPw<D, M>>)
+      return Solver(problem, params, mcts);
+    else
+      return Solver(problem, params);
+  }
+
   Solver solver_;
   std::shared_ptr<const TypedProblem<D, M>> problem_;
 };
@@ -148,12 +158,13 @@ class TypedProblem final : public AnyProblem,
     return p;
   }
 
-  std::unique_ptr<AnySolver> make_solver(std::string_view algorithm,
-                                         const SolverParams& params) const override {
+  using AnyProblem::make_solver;
+  std::unique_ptr<AnySolver> make_solver(std::string_view algorithm, const SolverParams& params,
+                                         const MctsParams& mcts) const override {
     params.validate();
     return cli::with_solver_type<D, M>(algorithm, [&](auto type) -> std::unique_ptr<AnySolver> {
       using Solver = typename decltype(type)::type;
-      return std::make_unique<TypedSolver<Solver, D, M>>(this->shared_from_this(), params);
+      return std::make_unique<TypedSolver<Solver, D, M>>(this->shared_from_this(), params, mcts);
     });
   }
 

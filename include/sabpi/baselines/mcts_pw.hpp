@@ -24,13 +24,30 @@
 
 namespace sabpi {
 
-/// MCTS-PW's knobs, starting from the common defaults (docs/baselines.md).
+/// How a rollout picks its controls.
+enum class MctsRollout {
+  uniform,  ///< a fresh uniform (u, t) every step: a random walk
+  sticky,   ///< keeps its previous u with probability 3/4 (a fresh t each step), so that a
+            ///< rollout of n steps travels about n/4 controls' length in one direction, not sqrt(n)
+};
+
+/// Which action the returned policy takes at a node.
+enum class MctsFinal {
+  mean,    ///< the highest mean reward
+  visits,  ///< the most visited (ties: the higher mean), robust against lucky single visits
+};
+
+/// MCTS-PW's knobs; the defaults are those of the sweep in docs/baselines.md.
 struct MctsParams {
-  double k_a = 10;  ///< progressive widening: at most k_a N(n)^alpha_a actions
+  double k_a = 10;  ///< progressive widening: at most k_a (N(n) + 1)^alpha_a actions
   double alpha_a = 0.5;
-  double c = 1.0;                    ///< UCT exploration constant
-  std::uint32_t rollout_depth = 20;  ///< random controls after a new action
-  std::size_t simulations = 1000;    ///< simulations per iteration (SolverParams::k is unused)
+  double c = 1.0;  ///< UCT exploration constant, in units of the observed reward range
+  bool normalise_c =
+      true;  ///< scale c by the range of the rewards seen so far (1 until two differ)
+  std::uint32_t rollout_depth = 20;  ///< controls of a rollout after a new action
+  MctsRollout rollout = MctsRollout::uniform;
+  MctsFinal final_action = MctsFinal::mean;
+  std::size_t simulations = 1000;  ///< simulations per iteration (SolverParams::k is unused)
 
   void validate() const {
     detail::require(std::isfinite(k_a) && k_a > 0, "mcts.k_a", k_a, "must be > 0");
@@ -69,6 +86,9 @@ class MctsPw {
   void reset() {
     tree_.clear();
     reward_sum_.clear();
+    reward_low_ = std::numeric_limits<double>::infinity();
+    reward_high_ = -std::numeric_limits<double>::infinity();
+    depth_ = 0;
     problem_.model.clear_beliefs();
     rng_.reseed(params_.seed);
     stats_ = {};
@@ -125,6 +145,9 @@ class MctsPw {
   }
   const Tree& tree() const { return tree_; }
   const Problem<D, M>& problem() const { return problem_; }
+  const MctsParams& mcts_params() const { return mcts_; }
+  /// The most actions on one path from the root so far.
+  std::uint32_t max_depth() const { return depth_; }
 
  private:
   bool resolved(BeliefId b) const {
@@ -139,8 +162,14 @@ class MctsPw {
   ActionId greedy(NodeId n) const {
     if (resolved(tree_.node(n).data.belief)) return no_id;
     ActionId best = no_id;
+    const auto better = [&](ActionId a, ActionId b) {
+      if (mcts_.final_action == MctsFinal::visits &&
+          tree_.action(a).visits != tree_.action(b).visits)
+        return tree_.action(a).visits > tree_.action(b).visits;
+      return mean(a) > mean(b);
+    };
     for (ActionId a = tree_.node(n).first_action; a != no_id; a = tree_.action(a).next_sibling)
-      if (tree_.action(a).visits > 0 && (best == no_id || mean(a) > mean(best))) best = a;
+      if (tree_.action(a).visits > 0 && (best == no_id || better(a, best))) best = a;
     return best;
   }
 
@@ -183,8 +212,10 @@ class MctsPw {
   /// Random controls from a node's discrete state, outcomes sampled by probability.
   double rollout(BeliefNode<State> at) {
     auto& model = problem_.model;
+    Control u{};
     for (std::uint32_t d = 0; d < mcts_.rollout_depth && !resolved(at.belief); ++d) {
-      const Control u = sampler_.sample_control(rng_);
+      if (d == 0 || mcts_.rollout == MctsRollout::uniform || rng_.uniform01() >= 0.75)
+        u = sampler_.sample_control(rng_);
       const std::uint32_t max_steps =
           steps_for(sampler_.sample_duration(rng_, params_.t_prop), params_.dt);
       const auto [x, occupancy, observations, steps, from_occupancy] =
@@ -235,12 +266,17 @@ class MctsPw {
         break;
       }
       const double log_n = std::log(node.visits + 1.0);
+      // Rewards are accepted masses; where all seen so far lie in a narrow band, an unscaled c
+      // would drown the differences between the means.
+      const double c =
+          mcts_.c *
+          (mcts_.normalise_c && reward_high_ > reward_low_ ? reward_high_ - reward_low_ : 1.0);
       ActionId best = no_id;
       double best_score = -std::numeric_limits<double>::infinity();
       for (ActionId a = node.first_action; a != no_id; a = tree_.action(a).next_sibling) {
         const auto visits = tree_.action(a).visits;
         const double score = visits == 0 ? std::numeric_limits<double>::infinity()
-                                         : mean(a) + mcts_.c * std::sqrt(log_n / visits);
+                                         : mean(a) + c * std::sqrt(log_n / visits);
         if (score > best_score) {
           best_score = score;
           best = a;
@@ -249,6 +285,9 @@ class MctsPw {
       path_.push_back({n, best});
       n = sample_child(best);
     }
+    reward_low_ = std::min(reward_low_, reward);
+    reward_high_ = std::max(reward_high_, reward);
+    depth_ = std::max(depth_, static_cast<std::uint32_t>(path_.size()));
     ++tree_.node(0).visits;
     for (const auto& [node, action] : path_) {
       if (node != 0) ++tree_.node(node).visits;
@@ -269,6 +308,8 @@ class MctsPw {
   Rng rng_;
   Tree tree_;
   std::vector<double> reward_sum_;  ///< per action: sum of the rewards backed up through it
+  double reward_low_ = 0, reward_high_ = 0;  ///< the range of the rewards seen so far
+  std::uint32_t depth_ = 0;
   Statistics stats_;
   std::vector<Step> path_;
   std::vector<ObservationOutcome> outcomes_;
