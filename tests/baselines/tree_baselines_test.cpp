@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The RRT and SaBRS baselines grow the same belief tree: their reported values must be the
-// exact success probabilities of the policies they return.
+// The RRT, SaBRS and MCTS-PW baselines grow the same belief tree: their reported values must
+// be the exact success probabilities of the policies they return.
 
 #include <doctest/doctest.h>
 
@@ -88,6 +88,31 @@ TEST_SUITE("baselines") {
       CHECK(mcts.statistics().expansions > 0);
       check_sound(mcts, 40 + seed);
     }
+  }
+
+  TEST_CASE("MCTS-PW with its defaults plans deep enough to score on Rock-Sample and Fork") {
+    // Both tasks take tens of seconds of motion. With the old widening (k_a = 10,
+    // alpha_a = 0.5) a node widened on almost every visit, the tree stayed 2 actions deep and
+    // the greedy policy scored 0 at any budget.
+    const auto check = [](auto problem, std::uint64_t seed, std::uint64_t iterations,
+                          std::uint64_t mc_seed) {
+      using P = decltype(problem);
+      sabpi::MctsPw<typename P::DynamicsType, typename P::ModelType> mcts(std::move(problem),
+                                                                          {.seed = seed});
+      mcts.solve({.iterations = iterations, .target_value = 1e-6});  // stops once above 0
+      CHECK(mcts.max_depth() >= 10);
+      CHECK(mcts.value() > 0.0);
+      check_sound(mcts, mc_seed);
+    };
+    // Rock-Sample: 3 iterations for either seed.
+    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(2, 1); ++seed) {
+      CAPTURE(seed);
+      check(sabpi::rock_sample(), seed, 20, 50 + seed);
+    }
+    // Fork's first success takes 146 iterations with seed 3 (146 to 236 for the five of seeds
+    // 1 to 8 that reach it within 300), seconds: ten times that under the sanitizers, where
+    // the Rock-Sample runs take the same code paths.
+    if (!sabpi::test::sanitized) check(sabpi::fork(), 3, 200, 60);
   }
 
   TEST_CASE("MCTS-PW: bad knobs are rejected with the field named") {

@@ -39,12 +39,17 @@ enum class MctsFinal {
 
 /// MCTS-PW's knobs; the defaults are those of the sweep in docs/baselines.md.
 struct MctsParams {
-  double k_a = 10;  ///< progressive widening: at most k_a (N(n) + 1)^alpha_a actions
-  double alpha_a = 0.5;
+  /// Progressive widening: a node visited N times may hold k_a (N + 1)^alpha_a actions. With
+  /// (1, 0.1) that is 2 once N >= 1, 3 once N >= 1024, 4 once N >= 59049: the tree grows
+  /// deep, which tasks of tens of seconds of motion need.
+  double k_a = 1;
+  double alpha_a = 0.1;
   double c = 1.0;  ///< UCT exploration constant, in units of the observed reward range
-  bool normalise_c =
-      true;  ///< scale c by the range of the rewards seen so far (1 until two differ)
-  std::uint32_t rollout_depth = 20;  ///< controls of a rollout after a new action
+  /// Scale c by the range of the rewards seen so far (1 until two differ).
+  bool normalise_c = true;
+  /// Controls of a rollout after a new action, each of a random duration up to t_prop
+  /// (50: about 25 s of motion with the default t_prop of 1 s).
+  std::uint32_t rollout_depth = 50;
   MctsRollout rollout = MctsRollout::uniform;
   MctsFinal final_action = MctsFinal::mean;
   std::size_t simulations = 1000;  ///< simulations per iteration (SolverParams::k is unused)
