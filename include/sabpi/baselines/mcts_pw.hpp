@@ -27,8 +27,8 @@ namespace sabpi {
 /// How a rollout picks its controls.
 enum class MctsRollout {
   uniform,  ///< a fresh uniform (u, t) every step: a random walk
-  sticky,   ///< keeps its previous u with probability 3/4 (a fresh t each step), so that a
-            ///< rollout of n steps travels about n/4 controls' length in one direction, not sqrt(n)
+  sticky,   ///< keeps its previous u with probability 3/4 (a fresh t each step): a control
+            ///< lasts 4 steps on average, so a rollout turns less than a random walk
 };
 
 /// Which action the returned policy takes at a node.
