@@ -220,10 +220,13 @@ TEST_SUITE("parallel") {
   }
 
   TEST_CASE("on two threads SaBPI still reaches Door-Key's and Fork's optima") {
-    // Door-Key 1.0 and Fork 0.65 (docs/benchmarks.md), as on one thread.
+    // Door-Key 1.0 and Fork 0.65 (docs/benchmarks.md), as on one thread. A claim about
+    // convergence, checked in the Release build: under a sanitizer it takes minutes, and the
+    // tests above run the same code on several threads.
+    if (slow_build) return;
     sabpi::SolverParams params;
     params.threads = 2;
-    for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(3, 1); ++seed) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       params.seed = seed;
       sabpi::Limits limits;
       limits.iterations = 600;
