@@ -294,11 +294,13 @@ TEST_SUITE("oracle") {
     const double door_bound = sabpi::oracle_upper_bound(door, planar).value;
     const double fork_bound = sabpi::oracle_upper_bound(fork, planar).value;
     const double rock_bound = sabpi::oracle_upper_bound(rock, planar).value;
+    // 30 iterations under the sanitizers (the bound holds at any budget; 43 s there for 100).
+    const std::uint64_t iterations = sabpi::test::sanitized ? 30 : 100;
     for (std::uint64_t seed = 1; seed <= sabpi::test::seeds_to_check(3, 1); ++seed) {
       CAPTURE(seed);
-      CHECK(sabpi_value(door, seed, 100) <= door_bound + 1e-9);
-      CHECK(sabpi_value(fork, seed, 100) <= fork_bound + 1e-9);
-      CHECK(sabpi_value(rock, seed, 100) <= rock_bound + 1e-9);
+      CHECK(sabpi_value(door, seed, iterations) <= door_bound + 1e-9);
+      CHECK(sabpi_value(fork, seed, iterations) <= fork_bound + 1e-9);
+      CHECK(sabpi_value(rock, seed, iterations) <= rock_bound + 1e-9);
     }
     // Fire Detection: 15 iterations per seed (its 12-state quadcopter is slower to grow).
     const auto fire = sabpi::fire_detection();

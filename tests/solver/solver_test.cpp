@@ -138,8 +138,11 @@ TEST_SUITE("solver") {
   TEST_CASE("anytime: the value never decreases from one iteration to the next") {
     sabpi::SaBPI<Robot, ForkModel> solver(mini_fork(), {.seed = 2});
     std::vector<double> values;
-    solver.solve({.iterations = 200}, [&](const sabpi::Progress& p) { values.push_back(p.value); });
-    REQUIRE(values.size() == 200);
+    // 60 iterations under the sanitizers (29 s there for 200): the same code, fewer rises.
+    const std::uint64_t iterations = sabpi::test::sanitized ? 60 : 200;
+    solver.solve({.iterations = iterations},
+                 [&](const sabpi::Progress& p) { values.push_back(p.value); });
+    REQUIRE(values.size() == iterations);
     for (std::size_t i = 1; i < values.size(); ++i) CHECK(values[i] >= values[i - 1]);
   }
 
