@@ -56,6 +56,17 @@ cd "$tmp"
 "$sabpi" bench "${GRID_ARGS[@]}" -q --csv reference.runs.csv --trace reference.trace.csv ||
   die "the unsharded grid run failed"
 
+# The recipe's last lines in the current shard directory: merge, plot, and compare the merge
+# with the unsharded grid.
+merge_plot_and_check() {
+  ./build/bin/sabpi bench merge -o runs.csv runs.*.csv
+  ./build/bin/sabpi bench merge -o trace.csv trace.*.csv
+  ./build/bin/sabpi bench plot --csv runs.csv --trace trace.csv --out plots >/dev/null
+  check_plots
+  check_same_grid runs.csv ../reference.runs.csv "$GRID_RUNS"
+  check_same_grid trace.csv ../reference.trace.csv
+}
+
 # --- 1. one machine, 2 cores --------------------------------------------------------------------
 echo "parallel_grid: parallel -j 2 over $N shards"
 sabpi_dir "$tmp/local"
@@ -63,12 +74,7 @@ cd "$tmp/local"
 parallel -j 2 ./build/bin/sabpi bench "${GRID_ARGS[@]}" \
   --shard {}/$N --csv runs.{}.csv --trace trace.{}.csv -q ::: $(seq 1 $N) </dev/null ||
   die "parallel -j 2: $? shard(s) failed"
-./build/bin/sabpi bench merge -o runs.csv runs.*.csv
-./build/bin/sabpi bench merge -o trace.csv trace.*.csv
-./build/bin/sabpi bench plot --csv runs.csv --trace trace.csv --out plots >/dev/null
-check_plots
-check_same_grid runs.csv ../reference.runs.csv "$GRID_RUNS"
-check_same_grid trace.csv ../reference.trace.csv
+merge_plot_and_check
 
 # --- 2. --sshloginfile with the local machine as the host, --resume-failed ----------------------
 echo "parallel_grid: parallel --sshloginfile (host ':') over $N shards, shard 2 failing once"
@@ -103,12 +109,7 @@ done
 echo "2 0")
 [[ "$(sort <<<"$log")" == "$(sort <<<"$expected")" ]] ||
   die "bench.joblog (seq, exit) should be: $(tr '\n' ';' <<<"$expected") but is: $(tr '\n' ';' <<<"$log")"
-./build/bin/sabpi bench merge -o runs.csv runs.*.csv
-./build/bin/sabpi bench merge -o trace.csv trace.*.csv
-./build/bin/sabpi bench plot --csv runs.csv --trace trace.csv --out plots >/dev/null
-check_plots
-check_same_grid runs.csv ../reference.runs.csv "$GRID_RUNS"
-check_same_grid trace.csv ../reference.trace.csv
+merge_plot_and_check
 
 # --- 3. merge refuses shards of other experiments -------------------------------------------------
 echo "parallel_grid: bench merge refuses mismatched shards"

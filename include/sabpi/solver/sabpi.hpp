@@ -570,7 +570,8 @@ class BeliefTreePlanner {
   /// filed); replays out of budget end, and the budgets of the rest are renumbered densely.
   void queue_pending_replays() {
     renumber_.assign(replay_budget_.size(), no_id);
-    std::vector<std::uint32_t> budgets;
+    std::vector<std::uint32_t>& budgets = budget_scratch_;
+    budgets.clear();
     for (const PendingReplay& r : pending_replays_) {
       if (replay_budget_[r.replay] == 0 || !expandable(r.node)) continue;
       if (renumber_[r.replay] == no_id) {
@@ -584,7 +585,7 @@ class BeliefTreePlanner {
       p.followed = r.followed;
       p.replay = renumber_[r.replay];
     }
-    replay_budget_ = std::move(budgets);
+    std::swap(replay_budget_, budgets);
     pending_replays_.clear();
   }
 
@@ -596,16 +597,7 @@ class BeliefTreePlanner {
                         p.max_steps, params_.dt, p.counts);
     };
     if (p.kind == ProposedStep::replay_next) {
-      // Follow the outcome of the replayed action that reached the same mode, if it holds
-      // more, else the nearest better witness of the node's own mode (as `replay_outcomes`).
-      const auto mode = find_mode(p.node);
-      NodeId next = no_id;
-      const auto [w0, w1] = tree_.children(p.followed);
-      for (NodeId v = w0; v < w1 && next == no_id && mode; ++v)
-        if (find_mode(v) == mode &&
-            tree_.node(v).value.value > tree_.node(p.node).value.value + 1e-12)
-          next = v;
-      if (next == no_id) next = nearest_better_witness(p.node);
+      const NodeId next = replay_witness(p.node, p.followed);
       p.followed = next == no_id ? no_id : tree_.node(next).best;
       if (p.followed == no_id) {
         p.kind = ProposedStep::replay_ended;
@@ -624,7 +616,7 @@ class BeliefTreePlanner {
     if (!improvable(p.node)) return;
     if constexpr (Selection::bandit) {
       if (params_.replay > 0 && rng.uniform01() < params_.replay) {
-        const NodeId z = nearest_better_witness(p.node);
+        const NodeId z = better_witness(p.node);
         if (z != no_id) {
           p.witness = z;
           p.followed = tree_.node(z).best;
@@ -844,22 +836,15 @@ class BeliefTreePlanner {
     return it->second;
   }
 
-  /// `better_witness(n)` without creating n's mode: safe on several threads.
-  NodeId nearest_better_witness(NodeId n) const {
+  /// The witness of n's mode nearest to n, if it holds more than n; else no_id (also when n
+  /// has no mode yet). Creates nothing: safe on several threads.
+  NodeId better_witness(NodeId n) const {
     const auto mode = find_mode(n);
     if (!mode) return no_id;
     const std::uint32_t m = *mode;
     const auto& d = tree_.node(n).data;
     if (m >= witnesses_.size() || witnesses_[m].empty()) return no_id;
     const NodeId z = witnesses_[m].nearest(compact(d.x));
-    return tree_.node(z).value.value > tree_.node(n).value.value + 1e-12 ? z : no_id;
-  }
-
-  /// The witness of n's mode nearest to n, if it holds more than n; else no_id.
-  NodeId better_witness(NodeId n) {
-    const std::uint32_t m = mode_of(n);
-    if (m >= witnesses_.size() || witnesses_[m].empty()) return no_id;
-    const NodeId z = witnesses_[m].nearest(compact(tree_.node(n).data.x));
     return tree_.node(z).value.value > tree_.node(n).value.value + 1e-12 ? z : no_id;
   }
 
@@ -893,22 +878,27 @@ class BeliefTreePlanner {
   }
 
   /// The replay's next pairs (node to grow, witness to follow) after action `a` replayed
-  /// action `followed`: each outcome of a that can still grow follows the outcome of
-  /// `followed` that reached the same mode, if that one holds more, else the nearest better
-  /// witness of its own mode. Appended last outcome first (a stack then pops the first first).
+  /// action `followed`, for each outcome of a that can still grow and has a witness to follow
+  /// (`replay_witness`). Appended last outcome first (a stack then pops the first first).
   void replay_outcomes(ActionId a, ActionId followed, std::vector<std::pair<NodeId, NodeId>>& out) {
     const auto [c0, c1] = tree_.children(a);
-    const auto [w0, w1] = tree_.children(followed);
     for (NodeId c = c1; c-- > c0;) {
       if (!expandable(c)) continue;
-      const std::uint32_t mc = mode_of(c);
-      NodeId next = no_id;
-      for (NodeId v = w0; v < w1 && next == no_id; ++v)
-        if (mode_of(v) == mc && tree_.node(v).value.value > tree_.node(c).value.value + 1e-12)
-          next = v;
-      if (next == no_id) next = better_witness(c);
-      if (next != no_id) out.push_back({c, next});
+      if (const NodeId next = replay_witness(c, followed); next != no_id) out.push_back({c, next});
     }
+  }
+
+  /// What a replay's outcome c (of an action that replayed `followed`) follows next: the
+  /// outcome of `followed` that reached c's mode, if it holds more than c, else the nearest
+  /// better witness of c's mode; no_id if neither. Creates nothing: safe on several threads.
+  NodeId replay_witness(NodeId c, ActionId followed) const {
+    if (const auto mode = find_mode(c)) {
+      const auto [w0, w1] = tree_.children(followed);
+      for (NodeId v = w0; v < w1; ++v)
+        if (find_mode(v) == mode && tree_.node(v).value.value > tree_.node(c).value.value + 1e-12)
+          return v;
+    }
+    return better_witness(c);
   }
 
   static CompactState<D> compact(const State& x) { return x.template cast<float>(); }
@@ -956,6 +946,7 @@ class BeliefTreePlanner {
   std::vector<PendingReplay> pending_replays_;  ///< for the next batch, in order
   std::vector<std::uint32_t> replay_budget_;    ///< per replay under way: actions it may add
   std::vector<NodeId> renumber_;
+  std::vector<std::uint32_t> budget_scratch_;  ///< the renumbered budgets, swapped in
   struct WaitingWitness {
     std::uint32_t mode;
     NodeId node;
