@@ -6,7 +6,8 @@ Usage: python3 scripts/summarize_bench.py runs.csv [--trace trace.csv] [--refere
                                                    [--times 1,5,10,30,60]
 
 Prints, per environment and algorithm:
-  1. the median and quartiles of the value, of value / upper_bound and the median iterations;
+  1. the median and quartiles of the value, the number of runs whose value is above 0, the
+     median and quartiles of value / upper_bound and the median iterations;
   2. the paired comparison per trial of the reference algorithm (default sabpi) against each
      other one: every trial planned every algorithm on the same prior, so the difference
      reference - baseline is taken trial by trial; the table gives its median and quartiles,
@@ -89,15 +90,17 @@ def ordered(rows, key):
 
 
 def medians_table(rows, envs, algorithms):
-    print("| env | algorithm | runs | value median [q1, q3] | value / bound median [q1, q3] "
-          "| iterations median |")
-    print("|---|---|---|---|---|---|")
+    print("| env | algorithm | runs | value median [q1, q3] | runs above 0 "
+          "| value / bound median [q1, q3] | iterations median |")
+    print("|---|---|---|---|---|---|---|")
     for env in envs:
         for alg in algorithms:
             sel = [r for r in rows if r["env"] == env and r["algorithm"] == alg]
             if not sel:
                 continue
-            q1, med, q3 = quartiles([float(r["value"]) for r in sel])
+            values = [float(r["value"]) for r in sel]
+            q1, med, q3 = quartiles(values)
+            above = sum(1 for v in values if v > TIE)
             ratios = [float(r["value"]) / float(r["upper_bound"]) for r in sel
                       if r["upper_bound"] not in ("", "0", "0.0")]
             ratio = ""
@@ -105,8 +108,8 @@ def medians_table(rows, envs, algorithms):
                 r1, rm, r3 = quartiles(ratios)
                 ratio = f"{rm:.3f} [{r1:.3f}, {r3:.3f}]"
             its = statistics.median(int(r["iterations"]) for r in sel)
-            print(f"| {env} | {alg} | {len(sel)} | {med:.3f} [{q1:.3f}, {q3:.3f}] | {ratio} "
-                  f"| {its:g} |")
+            print(f"| {env} | {alg} | {len(sel)} | {med:.3f} [{q1:.3f}, {q3:.3f}] | {above} "
+                  f"| {ratio} | {its:g} |")
 
 
 def paired_table(rows, envs, algorithms, reference):

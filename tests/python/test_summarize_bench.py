@@ -71,7 +71,7 @@ def test_tables_from_a_grid(tmp_path):
     out = subprocess.run([sys.executable, str(SCRIPT), str(runs), "--trace", str(trace),
                           "--times", "1,5,10"], check=True, capture_output=True,
                          text=True).stdout
-    assert "| fork | sabpi | 6 | 0.625 [0.613, 0.637] | 0.781 [0.766, 0.797] | 100 |" in out
+    assert "| fork | sabpi | 6 | 0.625 [0.613, 0.637] | 6 | 0.781 [0.766, 0.797] | 100 |" in out
     # trial 0 ties (0.6 = 0.6), the other five are wins of 0.11 to 0.15
     assert "| fork | sabpi - rrt | 6 | +0.125 [+0.112, +0.138] | 5 / 1 / 0 | 0.062 | 0.062 |" \
         in out
