@@ -336,6 +336,23 @@ TEST_SUITE("bench_cli") {
     }
   }
 
+  TEST_CASE("bench plot: a probability off [0, 1] by rounding alone is plotted") {
+    if (!have_cli()) return;
+    // A normalised prior can sum to 1 + 2^-52 (the 30-trial grid of docs/results.md had two
+    // Door-Key trials worth 1.0000000000000002); 1e-9 and more is an error (above).
+    const fs::path csv = scratch("plot_rounding.csv"), out = scratch("plot_rounding");
+    fs::remove_all(out);
+    std::ofstream(csv) << "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,"
+                          "iterations,nodes,seconds,iteration_limit,base_seed,version\n"
+                          "door-key,sabpi,0,1,2,,1.0000000000000002,1.0000000000000002,10,100,"
+                          "1.0,10,1,x\nfork,sabpi,0,1,2,,-1e-17,0.9,10,100,1.0,10,1,x\n";
+    const Run r =
+        run("bench plot --csv " + shell_path(csv) + " --out " + shell_path(out) + " 2>&1");
+    INFO("output: ", r.out);
+    CHECK(r.status == 0);
+    CHECK(fs::exists(out / "values.svg"));
+  }
+
   TEST_CASE("bench: SIGINT ends the grid with the finished runs written, status 130") {
     if (!have_cli()) return;
     const fs::path csv = scratch("interrupted.csv");

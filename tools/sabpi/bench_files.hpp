@@ -270,14 +270,20 @@ inline double number_at(const CsvFile& f, const std::vector<std::string>& row, s
   return *v;
 }
 
-/// The probability in `column` of `row`: a number in [0, 1].
+/// How far outside [0, 1] a probability may lie by rounding. The values are exact sums of
+/// products computed in floating point, and a prior whose weights were normalised may sum to
+/// 1 + 2^-52: a policy that wins everywhere is then worth 1.0000000000000002.
+inline constexpr double probability_rounding = 1e-9;
+
+/// The probability in `column` of `row`: a number in [0, 1] up to `probability_rounding`,
+/// clamped into [0, 1].
 inline double probability_at(const CsvFile& f, const std::vector<std::string>& row,
                              std::size_t column, std::size_t line) {
   const double v = number_at(f, row, column, line);
-  if (v < 0 || v > 1)
+  if (v < -probability_rounding || v > 1 + probability_rounding)
     throw UsageError("'" + f.path + "' row " + std::to_string(line + 1) + ": " + f.columns[column] +
                      " " + row[column] + " is not a probability in [0, 1]");
-  return v;
+  return std::clamp(v, 0.0, 1.0);
 }
 
 /// A figure's input: at least one row, every env and algorithm a known one.
