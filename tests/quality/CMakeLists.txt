@@ -75,13 +75,9 @@ add_test(NAME quality.sanitizers
                  "-DBINARY_DIR=${PROJECT_BINARY_DIR}/sanitize" "-DGENERATOR=${CMAKE_GENERATOR}"
                  "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}" "-DCXX=${CMAKE_CXX_COMPILER}"
                  -P "${PROJECT_SOURCE_DIR}/cmake/RunSanitizers.cmake")
-# It runs its own `-j2` build and ctest, and is the longest test by far (about 13 minutes on two
-# idle cores). Started last, as CTest did when it asked for both slots, it ran alone and left
-# a core idle whenever its build or ctest was down to one job; started first on one slot
-# (COST), the other slot runs the rest of the suite beside it and fills those gaps. The
-# timeout leaves room for that sharing on a loaded machine.
-set_tests_properties(quality.sanitizers PROPERTIES LABELS "quality;sanitizers" PROCESSORS 1
-                                                   COST 100000 TIMEOUT 3000)
+# It runs its own `-j2` build and ctest, so it takes both of CI's cores.
+set_tests_properties(quality.sanitizers PROPERTIES LABELS "quality;sanitizers" PROCESSORS 2
+                                                   TIMEOUT 1500)
 
 # ThreadSanitizer on the tests that run the solvers on several threads (tests/parallel), in a
 # nested build of that one test executable (<build>/tsan): ThreadSanitizer cannot share a build
@@ -92,9 +88,7 @@ add_test(NAME quality.tsan
                  "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}" "-DCXX=${CMAKE_CXX_COMPILER}"
                  -DSANITIZER=thread -DTARGET=test_parallel -DLABEL=parallel
                  -P "${PROJECT_SOURCE_DIR}/cmake/RunSanitizers.cmake")
-# Second in line for the same reason; its build is one translation unit, so one slot.
-set_tests_properties(quality.tsan PROPERTIES LABELS "quality;sanitizers" PROCESSORS 1 COST 50000
-                                             TIMEOUT 1800)
+set_tests_properties(quality.tsan PROPERTIES LABELS "quality;sanitizers" PROCESSORS 2 TIMEOUT 900)
 
 # The documentation stands alone: no citation of the design notes or the paper's source file.
 add_test(NAME quality.docs_standalone
