@@ -140,10 +140,12 @@ def anytime_table(trace_rows, envs, algorithms, times):
     for r in trace_rows:
         runs.setdefault((r["env"], r["algorithm"], r["trial"]), []).append(
             (float(r["seconds"]), float(r["value"])))
+    for points in runs.values():
+        points.sort()
 
     def value_at(points, t):
         v = 0.0
-        for s, x in sorted(points):
+        for s, x in points:
             if s > t:
                 break
             v = x
@@ -169,7 +171,8 @@ def main():
     parser.add_argument("--times", default="1,5,10,30,60",
                         help="comma-separated times of the anytime table, seconds")
     args = parser.parse_args()
-    rows = list(csv.DictReader(open(args.runs, newline="")))
+    with open(args.runs, newline="") as f:
+        rows = list(csv.DictReader(f))
     envs, algorithms = ordered(rows, "env"), ordered(rows, "algorithm")
     medians_table(rows, envs, algorithms)
     if args.reference in algorithms and len(algorithms) > 1:
@@ -177,9 +180,10 @@ def main():
         paired_table(rows, envs, algorithms, args.reference)
     if args.trace:
         times = [float(t) for t in args.times.split(",")]
+        with open(args.trace, newline="") as f:
+            trace_rows = list(csv.DictReader(f))
         print()
-        anytime_table(list(csv.DictReader(open(args.trace, newline=""))), envs, algorithms,
-                      times)
+        anytime_table(trace_rows, envs, algorithms, times)
 
 
 if __name__ == "__main__":

@@ -307,11 +307,13 @@ TEST_SUITE("bench_cli") {
     CHECK(file_text(scratch("trace_v1_out.csv")) == file_text(v1));
   }
 
+  /// The header of a runs CSV, for the hand-written ones of the plot tests.
+  constexpr const char* runs_header =
+      "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,"
+      "seconds,iteration_limit,base_seed,version\n";
+
   TEST_CASE("bench plot: values outside [0, 1], unknown envs and empty CSVs are errors") {
     if (!have_cli()) return;
-    const std::string head =
-        "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,iterations,nodes,"
-        "seconds,iteration_limit,base_seed,version\n";
     struct Case {
       const char* name;
       std::string rows;
@@ -326,7 +328,7 @@ TEST_SUITE("bench_cli") {
       const fs::path csv = scratch(std::string("plot_bad_") + c.name + ".csv"),
                      out = scratch(std::string("plot_bad_") + c.name);
       fs::remove_all(out);
-      std::ofstream(csv) << head << c.rows;
+      std::ofstream(csv) << runs_header << c.rows;
       const Run r =
           run("bench plot --csv " + shell_path(csv) + " --out " + shell_path(out) + " 2>&1");
       INFO("output: ", r.out);
@@ -342,9 +344,8 @@ TEST_SUITE("bench_cli") {
     // Door-Key trials worth 1.0000000000000002); 1e-9 and more is an error (above).
     const fs::path csv = scratch("plot_rounding.csv"), out = scratch("plot_rounding");
     fs::remove_all(out);
-    std::ofstream(csv) << "env,algorithm,trial,seed,prior_seed,time_limit,value,upper_bound,"
-                          "iterations,nodes,seconds,iteration_limit,base_seed,version\n"
-                          "door-key,sabpi,0,1,2,,1.0000000000000002,1.0000000000000002,10,100,"
+    std::ofstream(csv) << runs_header
+                       << "door-key,sabpi,0,1,2,,1.0000000000000002,1.0000000000000002,10,100,"
                           "1.0,10,1,x\nfork,sabpi,0,1,2,,-1e-17,0.9,10,100,1.0,10,1,x\n";
     const Run r =
         run("bench plot --csv " + shell_path(csv) + " --out " + shell_path(out) + " 2>&1");
