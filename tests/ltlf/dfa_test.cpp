@@ -11,6 +11,7 @@
 #include <sabpi/ltlf/ltlf.hpp>
 #include <sabpi/ltlf/patterns.hpp>
 
+#include "mona_oracle.hpp"
 #include "reference.hpp"
 
 namespace {
@@ -139,6 +140,37 @@ TEST_SUITE("ltlf") {
           }
         }
         CHECK(hits == 1);
+      }
+    }
+  }
+
+  TEST_CASE("dfa: every translation method gives progression's minimal DFA") {
+    // The same language on non-empty traces, the same size and the same empty-trace choice:
+    // random formulas (connectives nest often, which the product method combines), and
+    // conjunctions whose product is not minimal before minimisation.
+    using sabpi::ltlf::TranslationMethod;
+    std::mt19937_64 rng(20261218);
+    std::vector<sabpi::ltlf::Formula> formulas;
+    for (int i = 0; i < 600; ++i) {
+      formulas.push_back(
+          sabpi_test::random_formula(rng, 1 + int(rng() % 20), 1 + int(rng() % 5)));
+    }
+    for (const char* t : {"F a & G !a", "(F a & F b) | (F b & F a)", "G a & F b & G(a -> X a)",
+                          "!(F a & F b) <-> (G !a | G !b)", "(a U b) & !(a U b)",
+                          "G p1 & F p2 & F p3 & F p4 & F p5", "(X[!] a | X b) -> (a & b)"}) {
+      formulas.push_back(sabpi::ltlf::parse(t, sabpi::ltlf::Syntax::spot));
+    }
+    for (const auto& f : formulas) {
+      INFO("formula: ", f.to_string());
+      const ExplicitDfa reference = sabpi::ltlf::to_dfa(f, {.method = TranslationMethod::progression});
+      const sabpi_test::TableDfa expected = sabpi_test::to_table(reference);
+      for (const auto method : {TranslationMethod::compositional, TranslationMethod::product,
+                                TranslationMethod::automatic}) {
+        INFO("method: ", static_cast<int>(method));
+        const ExplicitDfa dfa = sabpi::ltlf::to_dfa(f, {.method = method});
+        CHECK(dfa.num_states() == reference.num_states());
+        CHECK(dfa.is_accepting(dfa.initial()) == reference.is_accepting(reference.initial()));
+        CHECK(sabpi_test::distinguishing_trace(sabpi_test::to_table(dfa), expected).empty());
       }
     }
   }

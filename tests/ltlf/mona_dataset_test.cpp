@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The LTLf translation against MONA on formulas of the public LTLf synthesis benchmarks
 // (tests/ltlf/data/README.md): the same language on non-empty traces and the same minimal size,
-// for the automatic method and for the compositional translation alone.
+// for the automatic method and for the compositional and product translations alone.
 
 #include <doctest/doctest.h>
 
@@ -54,9 +54,11 @@ std::size_t check_dataset(std::size_t stride) {
     INFO("file: ", picked[i]);
     const std::size_t expected = sabpi_test::minimal_size_nonempty(mona[i]);
     for (const auto method : {sabpi::ltlf::TranslationMethod::automatic,
-                              sabpi::ltlf::TranslationMethod::compositional}) {
-      INFO("method: ",
-           method == sabpi::ltlf::TranslationMethod::automatic ? "automatic" : "compositional");
+                              sabpi::ltlf::TranslationMethod::compositional,
+                              sabpi::ltlf::TranslationMethod::product}) {
+      INFO("method: ", method == sabpi::ltlf::TranslationMethod::automatic       ? "automatic"
+                       : method == sabpi::ltlf::TranslationMethod::compositional ? "compositional"
+                                                                                 : "product");
       const sabpi::ExplicitDfa dfa = sabpi::ltlf::to_dfa(formulas[i], {.method = method});
       const sabpi_test::TableDfa ours = sabpi_test::to_table(dfa);
       CHECK(sabpi_test::distinguishing_trace(ours, mona[i]).empty());

@@ -75,32 +75,34 @@ std::string cube_label(const WideCube& cube, const std::vector<std::string>& ato
 // first), as ExplicitDfa::guards gives them.
 void write_dot(const sabpi::detail::DfaData& dfa, const std::string& formula, std::ostream& out) {
   const std::size_t n = dfa.roots.size();
-  std::vector<std::vector<std::pair<std::uint32_t, std::vector<WideCube>>>> guards(n);
+  // Successor sets first (each node visited once per state), for the traps: states from which
+  // no accepting state is reachable. The edges are then written state by state, so memory
+  // stays at one state's guards however many edges there are.
   std::vector<std::vector<std::uint32_t>> preds(n);
-  for (std::uint32_t q = 0; q < n; ++q) {
-    auto& g = guards[q];
-    std::vector<std::pair<sabpi::detail::DdRef, WideCube>> stack{{dfa.roots[q], WideCube{}}};
-    while (!stack.empty()) {
-      const auto [r, cube] = stack.back();
-      stack.pop_back();
-      if (sabpi::detail::dd_is_leaf(r)) {
-        const std::uint32_t t = sabpi::detail::dd_value(r);
-        auto it = std::find_if(g.begin(), g.end(), [&](const auto& e) { return e.first == t; });
-        if (it == g.end()) {
-          g.emplace_back(t, std::vector<WideCube>{});
-          it = std::prev(g.end());
-          preds[t].push_back(q);
+  {
+    std::vector<std::uint32_t> node_seen(dfa.table.size(), 0);
+    std::vector<std::uint32_t> leaf_seen(n, 0);
+    std::vector<sabpi::detail::DdRef> stack;
+    for (std::uint32_t q = 0; q < n; ++q) {
+      stack.assign(1, dfa.roots[q]);
+      while (!stack.empty()) {
+        const sabpi::detail::DdRef r = stack.back();
+        stack.pop_back();
+        if (sabpi::detail::dd_is_leaf(r)) {
+          const std::uint32_t t = sabpi::detail::dd_value(r);
+          if (leaf_seen[t] != q + 1) {
+            leaf_seen[t] = q + 1;
+            preds[t].push_back(q);
+          }
+          continue;
         }
-        it->second.push_back(cube);
-        continue;
+        if (node_seen[r] == q + 1) continue;
+        node_seen[r] = q + 1;
+        stack.push_back(dfa.table.node(r).hi);
+        stack.push_back(dfa.table.node(r).lo);
       }
-      const sabpi::detail::DdNode& node = dfa.table.node(r);
-      const std::uint64_t bit = std::uint64_t{1} << node.var;
-      stack.push_back({node.hi, WideCube{cube.care | bit, cube.value | bit}});
-      stack.push_back({node.lo, WideCube{cube.care | bit, cube.value}});
     }
   }
-  // Traps: states from which no accepting state is reachable.
   std::vector<std::uint8_t> trap(n, 1);
   std::vector<std::uint32_t> work;
   for (std::uint32_t q = 0; q < n; ++q) {
@@ -119,6 +121,7 @@ void write_dot(const sabpi::detail::DfaData& dfa, const std::string& formula, st
       }
     }
   }
+  preds = {};
   std::string escaped;
   for (char c : formula) {
     if (c == '"' || c == '\\') escaped += '\\';
@@ -130,18 +133,55 @@ void write_dot(const sabpi::detail::DfaData& dfa, const std::string& formula, st
     if (dfa.accepting[q] != 0) out << "  " << q << " [shape=doublecircle];\n";
     if (trap[q] != 0) out << "  " << q << " [style=filled, fillcolor=gray80];\n";
   }
+  std::vector<std::pair<std::uint32_t, std::vector<WideCube>>> guards;
+  std::vector<std::uint32_t> slot(n, 0);  // 1 + the index in guards of a target, this state
+  std::vector<std::pair<sabpi::detail::DdRef, WideCube>> stack;
+  std::string text;
   for (std::uint32_t q = 0; q < n; ++q) {
-    for (const auto& [target, cubes] : guards[q]) {
-      std::string label;
-      for (const WideCube& c : cubes) {
-        if (!label.empty()) label += " | ";
-        const std::string term = cube_label(c, dfa.atoms);
-        label += cubes.size() > 1 && term.find('&') != std::string::npos ? "(" + term + ")" : term;
+    guards.clear();
+    stack.assign(1, {dfa.roots[q], WideCube{}});
+    while (!stack.empty()) {
+      const auto [r, cube] = stack.back();
+      stack.pop_back();
+      if (sabpi::detail::dd_is_leaf(r)) {
+        const std::uint32_t t = sabpi::detail::dd_value(r);
+        if (slot[t] == 0) {
+          guards.emplace_back(t, std::vector<WideCube>{});
+          slot[t] = static_cast<std::uint32_t>(guards.size());
+        }
+        guards[slot[t] - 1].second.push_back(cube);
+        continue;
       }
-      out << "  " << q << " -> " << target << " [label=\"" << label << "\"];\n";
+      const sabpi::detail::DdNode& node = dfa.table.node(r);
+      const std::uint64_t bit = std::uint64_t{1} << node.var;
+      stack.push_back({node.hi, WideCube{cube.care | bit, cube.value | bit}});
+      stack.push_back({node.lo, WideCube{cube.care | bit, cube.value}});
+    }
+    for (const auto& [target, cubes] : guards) {
+      slot[target] = 0;
+      text += "  ";
+      text += std::to_string(q);
+      text += " -> ";
+      text += std::to_string(target);
+      text += " [label=\"";
+      bool first = true;
+      for (const WideCube& c : cubes) {
+        if (!first) text += " | ";
+        first = false;
+        const std::string term = cube_label(c, dfa.atoms);
+        const bool paren = cubes.size() > 1 && term.find('&') != std::string::npos;
+        if (paren) text += '(';
+        text += term;
+        if (paren) text += ')';
+      }
+      text += "\"];\n";
+      if (text.size() > (1u << 16)) {
+        out << text;
+        text.clear();
+      }
     }
   }
-  out << "}\n";
+  out << text << "}\n";
 }
 
 // The whole of `path` ("-": standard input), or a UsageError naming it.
@@ -190,10 +230,11 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--method", opt->method,
-                  "automatic: progression on a small step budget, then the compositional "
-                  "translation, then progression without a budget; progression; compositional "
-                  "(docs/ltlf.md)")
-      ->check(CLI::IsMember({"automatic", "progression", "compositional"}))
+                  "automatic: progression on a small step budget, then (for !, &, |, ->, <-> "
+                  "at the top) product, else the compositional translation, then progression "
+                  "without a budget; progression; compositional; product: the connectives at "
+                  "the top by products of their operands' DFAs (docs/ltlf.md)")
+      ->check(CLI::IsMember({"automatic", "progression", "compositional", "product"}))
       ->capture_default_str();
   auto* file = cmd->add_option(
       "--file", opt->file,
@@ -237,7 +278,8 @@ SABPI_REGISTER_COMMAND(ltlf, [](CLI::App& parent) -> sabpi::cli::Run {
     const auto method = opt->method == "progression" ? sabpi::ltlf::TranslationMethod::progression
                         : opt->method == "compositional"
                             ? sabpi::ltlf::TranslationMethod::compositional
-                            : sabpi::ltlf::TranslationMethod::automatic;
+                        : opt->method == "product" ? sabpi::ltlf::TranslationMethod::product
+                                                   : sabpi::ltlf::TranslationMethod::automatic;
     std::optional<sabpi::detail::DfaData> translated;
     try {
       translated.emplace(

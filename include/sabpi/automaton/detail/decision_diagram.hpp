@@ -84,4 +84,18 @@ class DdTable {
   std::unordered_map<Key, DdRef, KeyHash> unique_;
 };
 
+/// `r` (a diagram of `in`) with every leaf value v replaced by `map[v]`, built in `out`.
+/// `memo` has one entry per node of `in`, all `dd_no_ref` at first; it may be shared between
+/// calls with the same `in`, `map` and `out`. Recursion depth is the number of letter bits.
+inline constexpr DdRef dd_no_ref = 0xFFFFFFFFu;
+inline DdRef dd_relabel(const DdTable& in, DdRef r, const std::vector<std::uint32_t>& map,
+                        DdTable& out, std::vector<DdRef>& memo) {
+  if (dd_is_leaf(r)) return dd_leaf(map[dd_value(r)]);
+  if (memo[r] != dd_no_ref) return memo[r];
+  const DdNode node = in.node(r);
+  const DdRef lo = dd_relabel(in, node.lo, map, out, memo);
+  const DdRef hi = dd_relabel(in, node.hi, map, out, memo);
+  return memo[r] = out.make(node.var, lo, hi);
+}
+
 }  // namespace sabpi::detail

@@ -360,13 +360,7 @@ class CompositionalTranslator {
   // ---- minimisation -------------------------------------------------------------------------
   static DdRef relabel(DdRef r, const std::vector<std::uint32_t>& map, const BackwardDfa& m,
                        sabpi::detail::DdTable& out, std::vector<DdRef>& memo) {
-    if (sabpi::detail::dd_is_leaf(r))
-      return sabpi::detail::dd_leaf(map[sabpi::detail::dd_value(r)]);
-    if (memo[r] != none) return memo[r];
-    const sabpi::detail::DdNode node = m.table.node(r);
-    const DdRef lo = relabel(node.lo, map, m, out, memo);
-    const DdRef hi = relabel(node.hi, map, m, out, memo);
-    return memo[r] = out.make(node.var, lo, hi);
+    return sabpi::detail::dd_relabel(m.table, r, map, out, memo);
   }
 
   // Moore's refinement; the start is a class of its own (it has no incoming transition, and

@@ -37,14 +37,18 @@ namespace sabpi::ltlf {
 
 /// How `to_dfa` translates (docs/ltlf.md, "Translation").
 enum class TranslationMethod {
-  /// Progression within `progression_budget` steps; beyond that the compositional translation
-  /// within `compositional_budget` steps; beyond that progression again, bounded by
-  /// `max_states` only.
+  /// Progression within `progression_budget` steps; beyond that, for a connective at the top,
+  /// `product`; otherwise the compositional translation within `compositional_budget` steps,
+  /// and beyond that progression again, bounded by `max_states` only.
   automatic,
   /// Formula progression (<sabpi/ltlf/detail/translator.hpp>) only.
   progression,
   /// Bottom-up backward automata (<sabpi/ltlf/detail/compositional.hpp>) only.
   compositional,
+  /// The connectives at the top (`!`, `&`, `|`, `->`, `<->`) by products of the operands'
+  /// minimal DFAs (<sabpi/ltlf/detail/boolean_product.hpp>), the operands below them by
+  /// `automatic`.
+  product,
 };
 
 /// Limits and method of `to_dfa`.
@@ -180,11 +184,13 @@ class FormulaStore {
 class Translator {
  public:
   /// `max_work` bounds the elementary steps (diagram nodes built, implication tests, states);
-  /// beyond it `run` throws `WorkBudgetExceeded`.
+  /// beyond it `run` throws `WorkBudgetExceeded`. Letter bit k is `atom_order[k]`, by default
+  /// `atoms(formula)`; a subformula is translated with its whole formula's atoms.
   Translator(const Formula& formula, TranslationParams params,
-             std::size_t max_work = std::numeric_limits<std::size_t>::max())
+             std::size_t max_work = std::numeric_limits<std::size_t>::max(),
+             std::vector<std::string> atom_order = {})
       : params_(params), max_work_(max_work) {
-    atoms_ = ltlf::atoms(formula);
+    atoms_ = atom_order.empty() ? ltlf::atoms(formula) : std::move(atom_order);
     for (std::size_t i = 0; i < atoms_.size(); ++i) atom_index_.emplace(atoms_[i], Id(i));
     root_ = nnf(formula, true);
     false_leaf_ = sabpi::detail::dd_leaf(residue(FormulaStore::ff, false));
@@ -606,13 +612,7 @@ class Translator {
   sabpi::detail::DdRef relabel(sabpi::detail::DdRef r, const std::vector<std::uint32_t>& map,
                                sabpi::detail::DdTable& out,
                                std::vector<sabpi::detail::DdRef>& memo) const {
-    if (sabpi::detail::dd_is_leaf(r))
-      return sabpi::detail::dd_leaf(map[sabpi::detail::dd_value(r)]);
-    if (memo[r] != no_ref) return memo[r];
-    const sabpi::detail::DdNode node = table_.node(r);
-    const sabpi::detail::DdRef lo = relabel(node.lo, map, out, memo);
-    const sabpi::detail::DdRef hi = relabel(node.hi, map, out, memo);
-    return memo[r] = out.make(node.var, lo, hi);
+    return sabpi::detail::dd_relabel(table_, r, map, out, memo);
   }
 
   // Classes reachable from `start`'s class, in breadth-first order of discovery (successors
