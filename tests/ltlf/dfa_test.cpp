@@ -152,8 +152,7 @@ TEST_SUITE("ltlf") {
     std::mt19937_64 rng(20261218);
     std::vector<sabpi::ltlf::Formula> formulas;
     for (int i = 0; i < 600; ++i) {
-      formulas.push_back(
-          sabpi_test::random_formula(rng, 1 + int(rng() % 20), 1 + int(rng() % 5)));
+      formulas.push_back(sabpi_test::random_formula(rng, 1 + int(rng() % 20), 1 + int(rng() % 5)));
     }
     for (const char* t : {"F a & G !a", "(F a & F b) | (F b & F a)", "G a & F b & G(a -> X a)",
                           "!(F a & F b) <-> (G !a | G !b)", "(a U b) & !(a U b)",
@@ -162,7 +161,8 @@ TEST_SUITE("ltlf") {
     }
     for (const auto& f : formulas) {
       INFO("formula: ", f.to_string());
-      const ExplicitDfa reference = sabpi::ltlf::to_dfa(f, {.method = TranslationMethod::progression});
+      const ExplicitDfa reference =
+          sabpi::ltlf::to_dfa(f, {.method = TranslationMethod::progression});
       const sabpi_test::TableDfa expected = sabpi_test::to_table(reference);
       for (const auto method : {TranslationMethod::compositional, TranslationMethod::product,
                                 TranslationMethod::automatic}) {

@@ -53,9 +53,9 @@ std::size_t check_dataset(std::size_t stride) {
   for (std::size_t i = 0; i < formulas.size(); ++i) {
     INFO("file: ", picked[i]);
     const std::size_t expected = sabpi_test::minimal_size_nonempty(mona[i]);
-    for (const auto method : {sabpi::ltlf::TranslationMethod::automatic,
-                              sabpi::ltlf::TranslationMethod::compositional,
-                              sabpi::ltlf::TranslationMethod::product}) {
+    for (const auto method :
+         {sabpi::ltlf::TranslationMethod::automatic, sabpi::ltlf::TranslationMethod::compositional,
+          sabpi::ltlf::TranslationMethod::product}) {
       INFO("method: ", method == sabpi::ltlf::TranslationMethod::automatic       ? "automatic"
                        : method == sabpi::ltlf::TranslationMethod::compositional ? "compositional"
                                                                                  : "product");

@@ -58,11 +58,11 @@ inline sabpi::detail::DfaData translate_connective(const Formula& formula,
     case Op::negation:
       return complement(operand(ops[0]), work);
     case Op::implication:
-      return combine(complement(operand(ops[0]), work), operand(ops[1]),
-                     Connective::disjunction, params.max_states, work);
-    case Op::equivalence:
-      return combine(operand(ops[0]), operand(ops[1]), Connective::equivalence,
+      return combine(complement(operand(ops[0]), work), operand(ops[1]), Connective::disjunction,
                      params.max_states, work);
+    case Op::equivalence:
+      return combine(operand(ops[0]), operand(ops[1]), Connective::equivalence, params.max_states,
+                     work);
     default:
       break;
   }
@@ -80,9 +80,8 @@ inline sabpi::detail::DfaData translate_connective(const Formula& formula,
   }
   std::vector<sabpi::detail::DfaData> parts;
   for (const Formula& g : flat) parts.push_back(operand(g));
-  std::stable_sort(parts.begin(), parts.end(), [](const auto& x, const auto& y) {
-    return x.roots.size() < y.roots.size();
-  });
+  std::stable_sort(parts.begin(), parts.end(),
+                   [](const auto& x, const auto& y) { return x.roots.size() < y.roots.size(); });
   const Connective c = op == Op::conjunction ? Connective::conjunction : Connective::disjunction;
   sabpi::detail::DfaData acc = std::move(parts[0]);
   for (std::size_t i = 1; i < parts.size(); ++i) {

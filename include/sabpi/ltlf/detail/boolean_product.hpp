@@ -52,8 +52,8 @@ struct WorkCounter {
 /// transitions (a rejecting one if both acceptances occur), else a state of its own, rejecting.
 inline sabpi::detail::DfaData minimal_nonempty(const sabpi::detail::DfaData& in,
                                                std::uint32_t start, WorkCounter& work) {
-  using sabpi::detail::DdRef;
   using sabpi::detail::dd_no_ref;
+  using sabpi::detail::DdRef;
   const std::size_t n = in.roots.size();
   // Moore's refinement: a class is (previous class, successor classes as a diagram).
   std::vector<std::uint32_t> cls(n);
@@ -138,14 +138,14 @@ inline sabpi::detail::DfaData combine(const sabpi::detail::DfaData& a,
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::unordered_map<std::uint64_t, std::uint32_t> ids;
   auto id_of = [&](std::uint32_t x, std::uint32_t y) {
-    auto [it, inserted] = ids.try_emplace((std::uint64_t{x} << 32) | y,
-                                          static_cast<std::uint32_t>(pairs.size()));
+    auto [it, inserted] =
+        ids.try_emplace((std::uint64_t{x} << 32) | y, static_cast<std::uint32_t>(pairs.size()));
     if (inserted) {
       if (pairs.size() >= max_states) {
-        throw std::length_error("sabpi::ltlf::to_dfa: a product of subformula automata has more "
-                                "than " +
-                                std::to_string(max_states) +
-                                " states (TranslationParams::max_states)");
+        throw std::length_error(
+            "sabpi::ltlf::to_dfa: a product of subformula automata has more "
+            "than " +
+            std::to_string(max_states) + " states (TranslationParams::max_states)");
       }
       pairs.emplace_back(x, y);
     }
