@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `sabpi ltlf`: an LTLf formula's minimal DFA, as a transition table or a Graphviz drawing.
 
+#include <bit>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -58,16 +59,24 @@ struct WideCube {
   std::uint64_t value = 0;
 };
 
-std::string cube_label(const WideCube& cube, const std::vector<std::string>& atoms) {
-  std::string s;
-  for (std::size_t k = 0; k < atoms.size(); ++k) {
-    const std::uint64_t bit = std::uint64_t{1} << k;
-    if ((cube.care & bit) == 0) continue;
-    if (!s.empty()) s += " & ";
-    if ((cube.value & bit) == 0) s += '!';
-    s += atoms[k];
+// Appends the cube's label to `out`; parenthesised when `paren` and it fixes two bits or more.
+void append_cube_label(const WideCube& cube, const std::vector<std::string>& atoms, bool paren,
+                       std::string& out) {
+  if (cube.care == 0) {
+    out += "true";
+    return;
   }
-  return s.empty() ? "true" : s;
+  paren = paren && (cube.care & (cube.care - 1)) != 0;
+  if (paren) out += '(';
+  bool first = true;
+  for (std::uint64_t rest = cube.care; rest != 0; rest &= rest - 1) {
+    const int k = std::countr_zero(rest);
+    if (!first) out += " & ";
+    first = false;
+    if ((cube.value >> k & 1u) == 0) out += '!';
+    out += atoms[static_cast<std::size_t>(k)];
+  }
+  if (paren) out += ')';
 }
 
 // The Graphviz drawing from the translator's raw DFA (any number of atoms up to 64): edges
@@ -164,15 +173,9 @@ void write_dot(const sabpi::detail::DfaData& dfa, const std::string& formula, st
       text += " -> ";
       text += std::to_string(target);
       text += " [label=\"";
-      bool first = true;
-      for (const WideCube& c : cubes) {
-        if (!first) text += " | ";
-        first = false;
-        const std::string term = cube_label(c, dfa.atoms);
-        const bool paren = cubes.size() > 1 && term.find('&') != std::string::npos;
-        if (paren) text += '(';
-        text += term;
-        if (paren) text += ')';
+      for (std::size_t i = 0; i < cubes.size(); ++i) {
+        if (i > 0) text += " | ";
+        append_cube_label(cubes[i], dfa.atoms, cubes.size() > 1, text);
       }
       text += "\"];\n";
       if (text.size() > (1u << 16)) {
