@@ -87,31 +87,8 @@ void write_dot(const sabpi::detail::DfaData& dfa, const std::string& formula, st
   // Successor sets first (each node visited once per state), for the traps: states from which
   // no accepting state is reachable. The edges are then written state by state, so memory
   // stays at one state's guards however many edges there are.
-  std::vector<std::vector<std::uint32_t>> preds(n);
-  {
-    std::vector<std::uint32_t> node_seen(dfa.table.size(), 0);
-    std::vector<std::uint32_t> leaf_seen(n, 0);
-    std::vector<sabpi::detail::DdRef> stack;
-    for (std::uint32_t q = 0; q < n; ++q) {
-      stack.assign(1, dfa.roots[q]);
-      while (!stack.empty()) {
-        const sabpi::detail::DdRef r = stack.back();
-        stack.pop_back();
-        if (sabpi::detail::dd_is_leaf(r)) {
-          const std::uint32_t t = sabpi::detail::dd_value(r);
-          if (leaf_seen[t] != q + 1) {
-            leaf_seen[t] = q + 1;
-            preds[t].push_back(q);
-          }
-          continue;
-        }
-        if (node_seen[r] == q + 1) continue;
-        node_seen[r] = q + 1;
-        stack.push_back(dfa.table.node(r).hi);
-        stack.push_back(dfa.table.node(r).lo);
-      }
-    }
-  }
+  std::vector<std::vector<std::uint32_t>> preds =
+      sabpi::detail::dd_predecessors(dfa.table, dfa.roots);
   std::vector<std::uint8_t> trap(n, 1);
   std::vector<std::uint32_t> work;
   for (std::uint32_t q = 0; q < n; ++q) {

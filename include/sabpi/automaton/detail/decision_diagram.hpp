@@ -98,4 +98,58 @@ inline DdRef dd_relabel(const DdTable& in, DdRef r, const std::vector<std::uint3
   return memo[r] = out.make(node.var, lo, hi);
 }
 
+/// Walks diagrams of one table to their leaves, visiting each inner node at most once per
+/// round: a node's leaves are reported the first time the round reaches it. A leaf value may be
+/// reported more than once (from different nodes); callers keep their own leaf marks.
+class DdLeafWalk {
+ public:
+  explicit DdLeafWalk(const DdTable& table) : table_(table), visited_(table.size(), 0) {}
+
+  /// Forget the nodes visited so far.
+  void next_round() noexcept { ++round_; }
+
+  /// Calls `on_leaf(value)` for the leaves below `root` not reached earlier this round.
+  template <class OnLeaf>
+  void for_each_leaf(DdRef root, OnLeaf&& on_leaf) {
+    stack_.assign(1, root);
+    while (!stack_.empty()) {
+      const DdRef r = stack_.back();
+      stack_.pop_back();
+      if (dd_is_leaf(r)) {
+        on_leaf(dd_value(r));
+        continue;
+      }
+      if (visited_[r] == round_) continue;
+      visited_[r] = round_;
+      const DdNode& node = table_.node(r);
+      stack_.push_back(node.hi);
+      stack_.push_back(node.lo);
+    }
+  }
+
+ private:
+  const DdTable& table_;
+  std::vector<std::uint32_t> visited_;
+  std::uint32_t round_ = 1;
+  std::vector<DdRef> stack_;
+};
+
+/// `preds[t]`: the states with a transition to state t (each once, in increasing order), for
+/// the transition diagrams `roots` (leaf values are states) of `table`.
+inline std::vector<std::vector<std::uint32_t>> dd_predecessors(const DdTable& table,
+                                                               const std::vector<DdRef>& roots) {
+  const std::size_t n = roots.size();
+  std::vector<std::vector<std::uint32_t>> preds(n);
+  std::vector<std::uint32_t> last_from(n, 0);  // 1 + the last state found to reach t
+  DdLeafWalk walk(table);
+  for (std::uint32_t q = 0; q < n; ++q, walk.next_round()) {
+    walk.for_each_leaf(roots[q], [&](std::uint32_t t) {
+      if (last_from[t] == q + 1) return;
+      last_from[t] = q + 1;
+      preds[t].push_back(q);
+    });
+  }
+  return preds;
+}
+
 }  // namespace sabpi::detail

@@ -89,26 +89,13 @@ inline sabpi::detail::DfaData minimal_nonempty(const sabpi::detail::DfaData& in,
   // The classes reached by a non-empty trace: everything reachable from the start's successors.
   std::vector<std::uint8_t> reached(count, 0);
   std::vector<std::uint32_t> queue;
-  std::vector<std::uint8_t> seen(q.table.size(), 0);
-  std::vector<DdRef> stack;
+  sabpi::detail::DdLeafWalk walk(q.table);  // one round: a node's leaves are pushed once
   auto push_successors = [&](std::uint32_t c) {
-    stack.assign(1, q.roots[c]);
-    while (!stack.empty()) {
-      const DdRef r = stack.back();
-      stack.pop_back();
-      if (sabpi::detail::dd_is_leaf(r)) {
-        const std::uint32_t t = sabpi::detail::dd_value(r);
-        if (reached[t] == 0) {
-          reached[t] = 1;
-          queue.push_back(t);
-        }
-        continue;
-      }
-      if (seen[r] != 0) continue;  // a node's leaves are pushed once for the whole search
-      seen[r] = 1;
-      stack.push_back(q.table.node(r).hi);
-      stack.push_back(q.table.node(r).lo);
-    }
+    walk.for_each_leaf(q.roots[c], [&](std::uint32_t t) {
+      if (reached[t] != 0) return;
+      reached[t] = 1;
+      queue.push_back(t);
+    });
   };
   const std::uint32_t start_class = cls[start];
   push_successors(start_class);

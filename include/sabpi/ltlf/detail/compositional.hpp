@@ -64,62 +64,16 @@ inline sabpi::detail::DfaData canonical_numbering(const sabpi::detail::DfaData& 
     order.push_back(s);
   };
   visit(start);
-  std::vector<std::uint32_t> seen(in.table.size(), 0);
-  std::vector<DdRef> stack;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const auto stamp = static_cast<std::uint32_t>(i + 1);
-    stack.assign(1, in.roots[order[i]]);
-    while (!stack.empty()) {
-      const DdRef r = stack.back();
-      stack.pop_back();
-      if (sabpi::detail::dd_is_leaf(r)) {
-        visit(sabpi::detail::dd_value(r));
-        continue;
-      }
-      if (seen[r] == stamp) continue;
-      seen[r] = stamp;
-      const sabpi::detail::DdNode& node = in.table.node(r);
-      stack.push_back(node.hi);
-      stack.push_back(node.lo);
-    }
-  }
+  sabpi::detail::DdLeafWalk walk(in.table);
+  for (std::size_t i = 0; i < order.size(); ++i, walk.next_round())
+    walk.for_each_leaf(in.roots[order[i]], visit);
   sabpi::detail::DfaData out;
   out.atoms = in.atoms;
   out.initial = 0;
-  std::vector<DdRef> memo(in.table.size(), none);
-  std::vector<std::pair<DdRef, bool>> work;
+  std::vector<DdRef> memo(in.table.size(), sabpi::detail::dd_no_ref);
   for (std::uint32_t s : order) {
     out.accepting.push_back(in.accepting[s]);
-    // Relabelling by an explicit stack (diagrams are at most |atoms| deep, but many).
-    work.assign(1, {in.roots[s], false});
-    DdRef result = 0;
-    std::vector<DdRef> values;
-    while (!work.empty()) {
-      auto [r, expanded] = work.back();
-      work.pop_back();
-      if (sabpi::detail::dd_is_leaf(r)) {
-        values.push_back(sabpi::detail::dd_leaf(number[sabpi::detail::dd_value(r)]));
-        continue;
-      }
-      if (!expanded && memo[r] != none) {
-        values.push_back(memo[r]);
-        continue;
-      }
-      const sabpi::detail::DdNode node = in.table.node(r);
-      if (!expanded) {
-        work.push_back({r, true});
-        work.push_back({node.hi, false});
-        work.push_back({node.lo, false});
-        continue;
-      }
-      const DdRef lo = values[values.size() - 2];
-      const DdRef hi = values[values.size() - 1];
-      values.resize(values.size() - 2);
-      memo[r] = out.table.make(node.var, lo, hi);
-      values.push_back(memo[r]);
-    }
-    result = values.back();
-    out.roots.push_back(result);
+    out.roots.push_back(sabpi::detail::dd_relabel(in.table, in.roots[s], number, out.table, memo));
   }
   return out;
 }
@@ -406,31 +360,8 @@ class CompositionalTranslator {
   sabpi::detail::DfaData forward(const BackwardDfa& m) {
     const std::size_t n = m.size();
     // preds[t]: the states with a transition to t.
-    std::vector<std::vector<std::uint32_t>> preds(n);
-    {
-      std::vector<std::uint32_t> seen(m.table.size(), 0);
-      std::vector<std::uint32_t> seen_leaf(n, 0);
-      std::vector<DdRef> stack;
-      for (std::uint32_t q = 0; q < n; ++q) {
-        stack.assign(1, m.roots[q]);
-        while (!stack.empty()) {
-          const DdRef r = stack.back();
-          stack.pop_back();
-          if (sabpi::detail::dd_is_leaf(r)) {
-            const std::uint32_t t = sabpi::detail::dd_value(r);
-            if (seen_leaf[t] != q + 1) {
-              seen_leaf[t] = q + 1;
-              preds[t].push_back(q);
-            }
-            continue;
-          }
-          if (seen[r] == q + 1) continue;
-          seen[r] = q + 1;
-          stack.push_back(m.table.node(r).hi);
-          stack.push_back(m.table.node(r).lo);
-        }
-      }
-    }
+    const std::vector<std::vector<std::uint32_t>> preds =
+        sabpi::detail::dd_predecessors(m.table, m.roots);
     // Forward states: sets of backward states (sorted), identified by their fingerprint.
     std::unordered_map<Fingerprint, std::uint32_t, FingerprintHash> state_ids;
     std::vector<std::vector<std::uint32_t>> sets;
