@@ -5,8 +5,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -325,5 +327,70 @@ TEST_SUITE("spatial") {
     CHECK(index.num_trees() == 0);
     index.insert(Vec2(0, 0), 1);
     CHECK(index.nearest(Vec2(1, 1)) == 1);
+  }
+
+  TEST_CASE("deferred merges: the same answers before, during and after, built on another thread") {
+    // The parallel planner's cycle: a batch of inserts, the merges it calls for prepared, built
+    // on another thread while this one queries, committed; queries always equal brute force.
+    SpatialIndex<Vec4, EuclideanMetric<Vec4>> index({}, {.leaf_size = 4, .buffer_size = 8});
+    index.defer_merges(true);
+    BruteForceIndex<Vec4, EuclideanMetric<Vec4>> brute;
+    PointGen rng(20261218);
+    int queries = 0;
+    int mismatches = 0;
+    int merged = 0;
+    auto query = [&] {
+      const Vec4 q = rng.cube<Vec4>();
+      ++queries;
+      const auto got = index.nearest_neighbor(q);
+      const auto want = brute.nearest_neighbor(q);
+      if (got.id != want.id || got.distance != want.distance) ++mismatches;
+    };
+    std::uint32_t id = 0;
+    for (int batch = 0; batch < 400; ++batch) {
+      const std::uint32_t n = rng.index(40);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const Vec4 p = rng.cube<Vec4>();
+        index.insert(p, id);
+        brute.insert(p, id);
+        ++id;
+      }
+      const auto job = index.prepare_merge();
+      CHECK(!index.prepare_merge());  // one at a time
+      if (job) {
+        ++merged;
+        std::thread builder([&] { job->run(); });
+        for (int i = 0; i < 5; ++i) query();
+        builder.join();
+        query();  // built, not yet committed: still the old forest
+        index.commit_merge();
+      }
+      if (index.size() > 0) query();
+      REQUIRE(index.size() == brute.size());
+    }
+    CHECK(merged > 100);
+    CHECK(queries > 1000);
+    CHECK(mismatches == 0);
+    // Every point is still there once: id_at enumerates the ids inserted.
+    std::vector<std::uint32_t> ids;
+    for (std::size_t i = 0; i < index.size(); ++i) ids.push_back(index.id_at(i));
+    std::sort(ids.begin(), ids.end());
+    CHECK(ids.size() == id);
+    CHECK(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
+    CHECK(ids.back() == id - 1);
+    // The forest stays logarithmic (the merges are the same rule as one insert's).
+    CHECK(index.num_trees() <= 14);
+    // Without a merge, a deferring index keeps everything in its buffer and still answers.
+    index.clear();
+    brute.clear();
+    CHECK(!index.prepare_merge());
+    for (std::uint32_t i = 0; i < 100; ++i) {
+      const Vec4 p = rng.cube<Vec4>();
+      index.insert(p, i);
+      brute.insert(p, i);
+    }
+    CHECK(index.num_trees() == 0);
+    query();
+    CHECK(mismatches == 0);
   }
 }

@@ -114,6 +114,7 @@ class RrtExpander {
     size_ = 0;
     branch_bytes_ = 0;
     waiting_.clear();
+    merging_.clear();
   }
 
   /// Deactivates every mode and branch (a new subtree is selected).
@@ -164,7 +165,7 @@ class RrtExpander {
     const auto [it, fresh] =
         tree_of_.try_emplace(tree_key(s, branch), static_cast<std::uint32_t>(trees_.size()));
     if (fresh) {
-      trees_.emplace_back(Tree{Index(metric_, index_params_), s});
+      trees_.emplace_back(Tree{new_index(), s});
       Branch& b = branch_slot(branch);
       const std::size_t capacity = b.trees.capacity();
       b.trees.push_back(it->second);
@@ -178,12 +179,15 @@ class RrtExpander {
   }
 
   /// From now on `add` only files where each node goes, and `flush_inserts` inserts them
-  /// (off: `add` inserts at once, as by default). `pick` must not run while inserts wait.
+  /// (off: `add` inserts at once, as by default); the indices defer their merges too
+  /// (`merge_jobs`). `pick` must not run while inserts wait. Call before the first `add`.
   void defer_inserts(bool on) { defer_ = on; }
 
   /// Inserts the nodes `add` filed since the last flush, each index's in the order they were
-  /// filed, so that every index ends as if inserted one by one; the indices are independent,
-  /// so `for_each(n, body)` (a `WorkerPool`'s, say) may run their groups on several threads.
+  /// filed (the indices are independent, so `for_each(n, body)`, a `WorkerPool`'s say, may
+  /// run their groups on several threads), and, with deferred inserts, prepares the merges
+  /// that full buffers call for: every index then holds what inserting one by one would have
+  /// put in it, and answers exact queries the same.
   template <class ForEach>
   void flush_inserts(ForEach&& for_each) {
     std::atomic<std::size_t> grown{0};  // the branch trees' bytes, modulo 2^64 as below
@@ -197,7 +201,30 @@ class RrtExpander {
             grown.fetch_add(index.memory_bytes() - before, std::memory_order_relaxed);
         });
     branch_bytes_ += grown.load(std::memory_order_relaxed);
+    // `waiting_` is sorted by target now: each index once.
+    for (std::size_t i = 0; i < waiting_.size(); ++i) {
+      const std::uint32_t target = waiting_[i].target;
+      if (i > 0 && waiting_[i - 1].target == target) continue;
+      if (auto job = index_of(target).prepare_merge()) merging_.push_back({target, *job});
+    }
     waiting_.clear();
+  }
+
+  /// The merges `flush_inserts` prepared: each may be run on any thread, concurrently with
+  /// each other and with `pick`, until `commit_merges`.
+  void merge_jobs(std::vector<PreparedMerge>& out) const {
+    for (const auto& [target, job] : merging_) out.push_back(job);
+  }
+
+  /// Puts the prepared merges, all run, in place. Before any other call but `pick`.
+  void commit_merges() {
+    for (const auto& [target, job] : merging_) {
+      Index& index = index_of(target);
+      const std::size_t before = index.memory_bytes();
+      index.commit_merge();
+      if (is_tree(target)) branch_bytes_ += index.memory_bytes() - before;  // modulo 2^64
+    }
+    merging_.clear();
   }
 
   /// Part of the `Expander` contract; the branch trees make it unnecessary here.
@@ -297,9 +324,15 @@ class RrtExpander {
     return (std::uint64_t{mode_slot} << 32) | branch;
   }
 
+  Index new_index() const {
+    Index index(metric_, index_params_);
+    index.defer_merges(defer_);
+    return index;
+  }
+
   std::uint32_t mode_slot(std::uint32_t mode) {
     auto [it, fresh] = slot_of_mode_.try_emplace(mode, static_cast<std::uint32_t>(modes_.size()));
-    if (fresh) modes_.push_back({Index(metric_, index_params_), false, 0});
+    if (fresh) modes_.push_back({new_index(), false, 0});
     return it->second;
   }
 
@@ -327,6 +360,7 @@ class RrtExpander {
   bool last_local_ = false;
   bool defer_ = false;
   std::vector<Waiting> waiting_;
+  std::vector<std::pair<std::uint32_t, PreparedMerge>> merging_;  ///< (target, job), prepared
 };
 
 }  // namespace sabpi

@@ -188,6 +188,14 @@ concept DeferringExpander = requires(X& e) {
   e.flush_inserts(SerialForEach{});
 };
 
+/// An expander whose indices defer their merges along with the inserts (`RrtExpander`):
+/// optional, the merges then run beside the next batch's steps instead of on their own.
+template <class X>
+concept MergingExpander = DeferringExpander<X> && requires(X& e, std::vector<PreparedMerge>& v) {
+  e.merge_jobs(v);
+  e.commit_merges();
+};
+
 /// Time of the parallel Explore steps (`SolverParams::threads` >= 2), split into the part run
 /// on all threads (picking and propagating) and the part run on one (joining the tree): the
 /// second bounds the speed-up more threads can give (docs/parallel.md).
@@ -323,6 +331,8 @@ class BeliefTreePlanner {
     pending_replays_.clear();
     replay_budget_.clear();
     witness_waiting_.clear();
+    merges_.clear();
+    witness_merging_.clear();
     if constexpr (requires(std::vector<RegionMask> v) { problem_.model.prepare_progress(v); }) {
       // The letters the workspace can produce, from states sampled with a generator of
       // their own (the planner's stream stays as the seed made it).
@@ -533,7 +543,16 @@ class BeliefTreePlanner {
         p.seed = rng_();
       }
       const auto t0 = std::chrono::steady_clock::now();
-      pool_->for_each(steps_.size(), [this](std::size_t j) { propose(steps_[j]); });
+      // The last batch's index merges run beside this one's steps, the largest first (the
+      // steps query the indices as they were: the same points, so the same answers).
+      const std::size_t merges = merges_.size();
+      pool_->for_each(merges + steps_.size(), [this, merges](std::size_t j) {
+        if (j < merges)
+          merges_[j].run();
+        else
+          propose(steps_[j - merges]);
+      });
+      commit_merges();
       const auto t1 = std::chrono::steady_clock::now();
       bool full = false;
       for (const ProposedStep& p : steps_) {
@@ -548,8 +567,22 @@ class BeliefTreePlanner {
       profile_.insert_seconds += std::chrono::duration<double>(t3 - t2).count();
       ++profile_.batches;
       done += fresh;
-      if (full || t3 >= deadline) return;
+      if (full || t3 >= deadline) break;
     }
+    // The iteration's last merges, before anything but the steps touches the indices.
+    const auto t0 = std::chrono::steady_clock::now();
+    pool_->for_each(merges_.size(), [this](std::size_t j) { merges_[j].run(); });
+    commit_merges();
+    profile_.insert_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  /// Puts the merges that ran in place.
+  void commit_merges() {
+    if constexpr (MergingExpander<E>) expander_.commit_merges();
+    for (std::uint32_t m : witness_merging_) witnesses_[m].commit_merge();
+    witness_merging_.clear();
+    merges_.clear();
   }
 
   /// The batch's new nodes join the expander's indices and its new witnesses theirs, each
@@ -563,6 +596,20 @@ class BeliefTreePlanner {
           for (const WaitingWitness* w = first; w != last; ++w)
             witnesses_[w->mode].insert(compact(tree_.node(w->node).data.x), w->node);
         });
+    // The merges the inserts call for, to run beside the next batch's steps (the witness
+    // indices' after the expander's; `witness_waiting_` is sorted by mode now).
+    if constexpr (MergingExpander<E>) expander_.merge_jobs(merges_);
+    for (std::size_t i = 0; i < witness_waiting_.size(); ++i) {
+      const std::uint32_t m = witness_waiting_[i].mode;
+      if (i > 0 && witness_waiting_[i - 1].mode == m) continue;
+      if (auto job = witnesses_[m].prepare_merge()) {
+        merges_.push_back(*job);
+        witness_merging_.push_back(m);
+      }
+    }
+    std::stable_sort(
+        merges_.begin(), merges_.end(),
+        [](const PreparedMerge& a, const PreparedMerge& b) { return a.points > b.points; });
     witness_waiting_.clear();
   }
 
@@ -817,7 +864,10 @@ class BeliefTreePlanner {
         witness_[n] = true;
         ++stats_.witnesses;
         const std::uint32_t m = mode_of(n);
-        while (witnesses_.size() <= m) witnesses_.emplace_back(WitnessIndex(metric_));
+        while (witnesses_.size() <= m) {
+          witnesses_.emplace_back(WitnessIndex(metric_));
+          witnesses_.back().defer_merges(pool_ != nullptr);  // `flush_inserts` prepares them
+        }
         if (pool_)
           witness_waiting_.push_back({m, n});  // `flush_inserts` files it
         else
@@ -952,7 +1002,9 @@ class BeliefTreePlanner {
     NodeId node;
   };
   std::vector<WaitingWitness> witness_waiting_;
-  std::unique_ptr<WorkerPool> pool_;  ///< threads >= 2 only
+  std::vector<PreparedMerge> merges_;           ///< index merges to run with the next batch
+  std::vector<std::uint32_t> witness_merging_;  ///< the witness indices among them
+  std::unique_ptr<WorkerPool> pool_;            ///< threads >= 2 only
   ParallelProfile profile_;
 };
 

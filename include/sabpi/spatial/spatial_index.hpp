@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -25,6 +26,15 @@
 #include "sabpi/spatial/neighbor.hpp"
 
 namespace sabpi {
+
+/// A merge an index has prepared (`SpatialIndex::prepare_merge`): `run()` builds it aside, on
+/// any thread, while the index answers queries; the index's `commit_merge` then puts it in place.
+struct PreparedMerge {
+  void* index;
+  void (*build)(void*);
+  std::size_t points;  ///< the points it rebuilds (to start the largest first)
+  void run() const { build(index); }
+};
 
 /// Runtime knobs of `SpatialIndex` (designated initialisers: `{.leaf_size = 16}`).
 struct SpatialIndexParams {
@@ -91,6 +101,55 @@ class SpatialIndex {
     buffer_.clear();
     num_trees_ = 0;
     size_ = 0;
+    merge_ &= defer_bit;  // no merge prepared
+  }
+
+  /// With deferred merges, `insert` and `insert_bulk` only append to the buffer; merges take three
+  /// steps: `prepare_merge` (on the owner's thread) fixes the merge a full buffer calls for;
+  /// the returned job builds it aside, and may run on any thread while other threads query the
+  /// index (they see it as before: the same points); `commit_merge` puts it in place. The
+  /// index holds the same points whenever its merges run, so an exact query (approximation 0)
+  /// answers the same; an approximate one may depend on the forest's shape, which the order
+  /// of prepares and commits fixes. What the parallel Explore steps use to build trees while
+  /// the next batch picks and propagates.
+  void defer_merges(bool on) noexcept { merge_ = on ? merge_ | defer_bit : merge_ & ~defer_bit; }
+
+  /// Prepares the merge of the buffer (with the trailing trees, as `insert` would) if the
+  /// buffer holds `buffer_size` points or more and none is prepared; the job, or nothing.
+  std::optional<PreparedMerge> prepare_merge() {
+    if constexpr (uses_tree) {
+      if (prepared() != 0 || buffer_.size() < params_.buffer_size) return std::nullopt;
+      assert(buffer_.size() < defer_bit);
+      merge_ |= static_cast<std::uint32_t>(buffer_.size());
+      std::size_t points = 0;
+      merge_start(buffer_.size(), points);
+      slot(num_trees_);  // the spare slot it is built in: queries read only the live ones
+      return PreparedMerge{
+          this, [](void* index) { static_cast<SpatialIndex*>(index)->build_merge(); }, points};
+    } else {
+      return std::nullopt;
+    }
+  }
+
+  /// Puts the prepared merge, built, in place (nothing if none is prepared). The points
+  /// inserted since it was prepared stay in the buffer.
+  void commit_merge() {
+    if constexpr (uses_tree) {
+      const std::size_t buffered = prepared();
+      if (buffered == 0) return;
+      std::size_t points = 0;
+      const std::uint32_t first = merge_start(buffered, points);
+      const std::uint32_t spare = num_trees_;
+      if (first != spare) {
+        std::swap(trees_[first], trees_[spare]);
+        release_if_large(trees_[spare]);  // what the target held, now merged
+        for (std::uint32_t t = first + 1; t < spare; ++t) release_if_large(trees_[t]);
+      }
+      buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(buffered));
+      if (buffer_.empty()) std::vector<Entry>().swap(buffer_);  // as `flush_buffer`
+      num_trees_ = first + 1;
+      merge_ &= defer_bit;
+    }
   }
 
   /// Makes room for `n` points (in the largest tree, or the scan buffer without a tree).
@@ -109,7 +168,7 @@ class SpatialIndex {
     buffer_.push_back({point, id});
     ++size_;
     if constexpr (uses_tree) {
-      if (buffer_.size() >= params_.buffer_size) flush_buffer();
+      if ((merge_ & defer_bit) == 0 && buffer_.size() >= params_.buffer_size) flush_buffer();
     }
   }
 
@@ -149,7 +208,7 @@ class SpatialIndex {
       ++size_;
     }
     if constexpr (uses_tree) {
-      if (buffer_.size() >= params_.buffer_size) flush_buffer();
+      if ((merge_ & defer_bit) == 0 && buffer_.size() >= params_.buffer_size) flush_buffer();
     }
   }
 
@@ -261,15 +320,8 @@ class SpatialIndex {
   /// by a factor of at least 1 + 1/merge_ratio each time the point is rebuilt, so each point is
   /// rebuilt O(log n) times: the O(log^2 n) amortised insert.
   void flush_buffer() {
-    std::size_t gathered = buffer_.size();
-    std::uint32_t first = num_trees_;
-    while (first > 0) {
-      const std::size_t next = trees_[first - 1].entries.size();
-      const bool forced = first >= max_trees;  // no slot left: merge whatever the size
-      if (!forced && (next > merge_ratio * gathered || gathered + next > params_.max_merge)) break;
-      --first;
-      gathered += next;
-    }
+    std::size_t gathered = 0;
+    const std::uint32_t first = merge_start(buffer_.size(), gathered);
     Tree& target = slot(first);
     if (first == num_trees_) target.entries.clear();
     // Exactly the room needed: a doubling would leave up to half of a large tree unused.
@@ -288,6 +340,40 @@ class SpatialIndex {
     build_tree(target);
   }
 
+  /// The first tree a merge of `buffered` buffer points takes in (`num_trees_` for none), and
+  /// in `gathered` the points it rebuilds.
+  std::uint32_t merge_start(std::size_t buffered, std::size_t& gathered) const {
+    gathered = buffered;
+    std::uint32_t first = num_trees_;
+    while (first > 0) {
+      const std::size_t next = trees_[first - 1].entries.size();
+      const bool forced = first >= max_trees;  // no slot left: merge whatever the size
+      if (!forced && (next > merge_ratio * gathered || gathered + next > params_.max_merge)) break;
+      --first;
+      gathered += next;
+    }
+    return first;
+  }
+
+  /// Builds the prepared merge in the spare slot after the live trees: reads the trees and the
+  /// buffer (as queries do), writes nothing else.
+  void build_merge() {
+    const std::size_t buffered = prepared();
+    std::size_t points = 0;
+    const std::uint32_t first = merge_start(buffered, points);
+    Tree& tree = trees_[num_trees_];
+    tree.entries.clear();
+    if (tree.entries.capacity() < points) tree.entries.reserve(points);
+    for (std::uint32_t t = first; t < num_trees_; ++t)
+      tree.entries.insert(tree.entries.end(), trees_[t].entries.begin(), trees_[t].entries.end());
+    tree.entries.insert(tree.entries.end(), buffer_.begin(),
+                        buffer_.begin() + static_cast<std::ptrdiff_t>(buffered));
+    build_tree(tree);
+  }
+
+  /// The buffer points of the prepared merge (0: none prepared).
+  std::size_t prepared() const noexcept { return merge_ & ~defer_bit; }
+
   /// A merged tree's slot keeps its memory for the next small merges, unless it is large: the
   /// slots beyond the last tree would otherwise hold about as much memory again as the forest.
   /// Freeing a large slot costs one allocation when it is next used, against a rebuild of as
@@ -300,7 +386,7 @@ class SpatialIndex {
     }
   }
 
-  void build_tree(Tree& tree) {
+  void build_tree(Tree& tree) const {
     tree.nodes.clear();
     const auto n = static_cast<std::uint32_t>(tree.entries.size());
     build_node(tree, 0, n, tight_box(tree.entries.data(), tree.entries.data() + n));
@@ -326,7 +412,7 @@ class SpatialIndex {
   /// only to choose the split axis: the parent's cell cut at the split value, which costs
   /// nothing, where a tight box per level would cost a pass over the points). The stored boxes
   /// are tight, computed at the leaves and merged upwards. Returns the node's index.
-  std::uint32_t build_node(Tree& tree, std::uint32_t b, std::uint32_t e, const Box& cell) {
+  std::uint32_t build_node(Tree& tree, std::uint32_t b, std::uint32_t e, const Box& cell) const {
     const auto node = static_cast<std::uint32_t>(tree.nodes.size());
     tree.nodes.push_back({cell, b, e, 0});
     if (e - b <= params_.leaf_size) {
@@ -361,7 +447,7 @@ class SpatialIndex {
   /// pass places it: a third of `nth_element`'s cost. A side shorter than 1/16 of the range
   /// (a bad sample, or heavy ties) falls back to the exact median; points all equal on the
   /// axis, or `axis < 0` (no extent), are split in the middle unchanged.
-  std::uint32_t split(Tree& tree, std::uint32_t b, std::uint32_t e, int axis, double& cut) {
+  std::uint32_t split(Tree& tree, std::uint32_t b, std::uint32_t e, int axis, double& cut) const {
     const std::uint32_t n = e - b;
     const std::uint32_t mid = b + n / 2;
     if (axis < 0) return mid;
@@ -487,6 +573,11 @@ class SpatialIndex {
   /// trees that reached `max_merge`).
   std::vector<Tree> trees_;
   std::uint32_t num_trees_ = 0;
+  /// Deferred merges: `defer_bit` set when on, the low bits the buffer points of the prepared
+  /// merge (its trees follow from them: `merge_start`). One word, in the padding after
+  /// `num_trees_`: a planner holds thousands of indices.
+  static constexpr std::uint32_t defer_bit = 0x80000000u;
+  std::uint32_t merge_ = 0;
   std::size_t size_ = 0;
 };
 
