@@ -200,9 +200,12 @@ concept MergingExpander = DeferringExpander<X> && requires(X& e, std::vector<Pre
 /// on all threads (picking and propagating) and the part run on one (joining the tree): the
 /// second bounds the speed-up more threads can give (docs/parallel.md).
 struct ParallelProfile {
-  double parallel_seconds = 0;  ///< picking and propagating, on all threads
-  double serial_seconds = 0;    ///< joining the tree, on one
-  double insert_seconds = 0;    ///< the new nodes into the indices, one thread per index
+  /// Picking and propagating, and the last batch's index merges beside them: on all threads.
+  double parallel_seconds = 0;
+  /// Putting those merges in place and joining the tree: on one.
+  double serial_seconds = 0;
+  /// The new nodes into the indices (one thread per index) and an iteration's last merges.
+  double insert_seconds = 0;
   std::uint64_t batches = 0;
 
   /// serial / (serial + parallel), or 0 before any batch.
@@ -552,8 +555,8 @@ class BeliefTreePlanner {
         else
           propose(steps_[j - merges]);
       });
-      commit_merges();
       const auto t1 = std::chrono::steady_clock::now();
+      commit_merges();
       bool full = false;
       for (const ProposedStep& p : steps_) {
         take(p);
