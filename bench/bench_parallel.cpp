@@ -14,10 +14,11 @@
 //
 // The serial fraction is measured, not assumed: the solver times the parallel part of its
 // batches (picking and propagating on all threads), the serial part (joining the tree on one)
-// and the index inserts (one thread per index). `serial_work` is the serial part's share of the
-// work, the parallel part counted at its thread count: serial / (serial + threads x parallel),
-// inserts counted serial (they spread over as many threads as a batch touches indices, often
-// two to ten). Amdahl's bound for n threads is then 1 / (serial_work + (1 - serial_work) / n).
+// and the index merges' preparation and an iteration's last merges. `serial_work` is the serial
+// part's share of the work, the parallel part counted at its thread count: serial / (serial +
+// threads x parallel), the merge time counted serial (the iteration's last merges spread over
+// the threads, so this overstates it). Amdahl's bound for n threads is then
+// 1 / (serial_work + (1 - serial_work) / n).
 //
 // Usage: bench_parallel [--problems door-key,fork,rock-sample,fire-detection] [--seeds 3]
 //                       [--seconds 5] [--threads 1,2,...]   (default: 1, 2, 4, ... up to cores)
@@ -70,7 +71,7 @@ Run run(P problem, unsigned threads, std::uint64_t seed, double seconds) {
   out.final_value = result.value;
   out.steps_per_second = static_cast<double>(result.statistics.expansions) / result.seconds;
   const auto& profile = solver.parallel_profile();
-  const double serial = profile.serial_seconds + profile.insert_seconds;
+  const double serial = profile.serial_seconds + profile.merge_seconds;
   const double work = serial + threads * profile.parallel_seconds;
   out.serial_work = work > 0 ? serial / work : 0;
   return out;

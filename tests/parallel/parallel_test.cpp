@@ -18,9 +18,13 @@
 #include "sabpi/benchmarks/fire_detection.hpp"
 #include "sabpi/benchmarks/fork.hpp"
 #include "sabpi/benchmarks/rock_sample.hpp"
+#include "sabpi/dynamics/integrated.hpp"
+#include "sabpi/dynamics/single_integrator.hpp"
 #include "sabpi/evaluation/monte_carlo.hpp"
 #include "sabpi/expander/est_expander.hpp"
+#include "sabpi/expander/rrt_expander.hpp"
 #include "sabpi/parallel/worker_pool.hpp"
+#include "sabpi/sampler/uniform_sampler.hpp"
 #include "sabpi/solver/sabpi.hpp"
 
 namespace {
@@ -146,24 +150,65 @@ TEST_SUITE("parallel") {
     }
   }
 
-  TEST_CASE("for_each_group keeps each group's order and visits every group once") {
-    std::vector<std::pair<int, int>> items;  // (group, order within it)
-    for (int i = 0; i < 300; ++i) items.push_back({(i * 7) % 5, i});
-    sabpi::WorkerPool pool(2);
-    std::vector<std::atomic<int>> visits(5);
-    std::atomic<bool> ordered{true};
-    sabpi::for_each_group(
-        items, [](const auto& item) { return item.first; },
-        [&](std::size_t n, auto&& body) { pool.for_each(n, body); },
-        [&](const std::pair<int, int>* first, const std::pair<int, int>* last) {
-          visits[first->first].fetch_add(1);
-          for (const auto* it = first; it != last; ++it) {
-            if (it->first != first->first) ordered = false;
-            if (it != first && it[-1].second >= it->second) ordered = false;
+  TEST_CASE("an RrtExpander with deferred merges prepares each filled index once and answers "
+            "exact queries as one that merges at once") {
+    using Robot = sabpi::Integrated<sabpi::SingleIntegrator<2>>;
+    sabpi::SingleIntegratorParams<2> p;
+    p.position_lower = {0, 0};
+    p.position_upper = {9, 9};
+    const Robot robot{sabpi::SingleIntegrator<2>(p)};
+    const sabpi::UniformSampler<Robot> sampler(robot, {0, 0}, {9, 9});
+    const sabpi::SpatialIndexParams exact{.approximation = 0};
+    sabpi::RrtExpander<Robot> at_once(robot, exact);
+    sabpi::RrtExpander<Robot> deferred(robot, exact);
+    deferred.defer_merges(true);
+    // Two modes; branches 0 and 1 in mode 0, branch 2 in mode 1: five indices in all.
+    std::vector<std::size_t> mode_waiting(2, 0);  // points appended since the index's last merge
+    std::vector<std::size_t> tree_waiting(3, 0);  // the same for the (mode, branch) trees
+    const std::size_t buffer = exact.buffer_size;
+    sabpi::Rng rng(11);
+    std::uint32_t id = 0;
+    std::vector<sabpi::PreparedMerge> jobs;
+    std::size_t merged = 0;
+    for (int batch = 0; batch < 40; ++batch) {
+      const int adds = 5 + batch % 7 * 9;  // 5 to 59: some batches fill a buffer twice over
+      for (int j = 0; j < adds; ++j, ++id) {
+        const std::uint32_t branch = id % 3;
+        const std::uint32_t mode = branch == 2 ? 1 : 0;
+        const Robot::State x = sampler.sample_state(rng);
+        at_once.add(id, x, mode, branch);
+        deferred.add(id, x, mode, branch);
+        ++mode_waiting[mode];
+        ++tree_waiting[branch];
+      }
+      deferred.prepare_merges();
+      jobs.clear();
+      deferred.merge_jobs(jobs);
+      std::size_t expected = 0;  // one merge per full buffer, however full
+      for (auto* waiting : {&mode_waiting, &tree_waiting}) {
+        for (std::size_t& w : *waiting) {
+          if (w >= buffer) {
+            ++expected;
+            w = 0;
           }
-        });
-    CHECK(ordered.load());
-    for (auto& v : visits) CHECK(v.load() == 1);
+        }
+      }
+      REQUIRE(jobs.size() == expected);
+      merged += jobs.size();
+      for (const auto& job : jobs) job.run();
+      deferred.commit_merges();
+      at_once.clear();
+      deferred.clear();
+      at_once.activate(0);
+      at_once.activate(1);
+      deferred.activate(0);
+      deferred.activate(1);
+      sabpi::Rng a(batch);
+      sabpi::Rng b(batch);
+      for (int q = 0; q < 50; ++q) REQUIRE(at_once.pick(a, sampler).id == deferred.pick(b, sampler).id);
+    }
+    CHECK(merged > 40);
+    CHECK(deferred.size() == at_once.size());
   }
 
   TEST_CASE("threads 2 and 4 grow the same SaBPI tree, policy and value, run after run") {

@@ -4,7 +4,6 @@
 /// RRT-style node selection for the Explore step (LaValle and Kuffner, "Randomized
 /// kinodynamic planning", 2001): sample a state, expand the nearest node.
 
-#include <atomic>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -12,7 +11,6 @@
 #include <Eigen/Core>
 
 #include "sabpi/concepts/concepts.hpp"
-#include "sabpi/parallel/worker_pool.hpp"
 #include "sabpi/random/rng.hpp"
 #include "sabpi/spatial/spatial_index.hpp"
 #include "sabpi/tree/chunked_vector.hpp"
@@ -113,7 +111,7 @@ class RrtExpander {
     active_branches_.clear();
     size_ = 0;
     branch_bytes_ = 0;
-    waiting_.clear();
+    filled_.clear();
     merging_.clear();
   }
 
@@ -178,39 +176,23 @@ class RrtExpander {
     insert(tree_target(it->second), compact(x), id);
   }
 
-  /// From now on `add` only files where each node goes, and `flush_inserts` inserts them
-  /// (off: `add` inserts at once, as by default); the indices defer their merges too
-  /// (`merge_jobs`). `pick` must not run while inserts wait. Call before the first `add`.
-  void defer_inserts(bool on) { defer_ = on; }
+  /// From now on `add` only appends each node to its indices' buffers; the merges that full
+  /// buffers call for wait for `prepare_merges`, run through `merge_jobs` (on any thread,
+  /// beside `pick`) and are put in place by `commit_merges` (off, as by default: `add` merges at
+  /// once). What the parallel Explore steps use: the appends are cheap and stay with the
+  /// tree's join, the rebuilds move to the threads. Call before the first `add`.
+  void defer_merges(bool on) { defer_ = on; }
 
-  /// Inserts the nodes `add` filed since the last flush, each index's in the order they were
-  /// filed (the indices are independent, so `for_each(n, body)`, a `WorkerPool`'s say, may
-  /// run their groups on several threads), and, with deferred inserts, prepares the merges
-  /// that full buffers call for: every index then holds what inserting one by one would have
-  /// put in it, and answers exact queries the same.
-  template <class ForEach>
-  void flush_inserts(ForEach&& for_each) {
-    std::atomic<std::size_t> grown{0};  // the branch trees' bytes, modulo 2^64 as below
-    for_each_group(
-        waiting_, [](const Waiting& w) { return w.target; }, for_each,
-        [&](const Waiting* first, const Waiting* last) {
-          Index& index = index_of(first->target);
-          const std::size_t before = index.memory_bytes();
-          for (const Waiting* w = first; w != last; ++w) index.insert(w->point, w->id);
-          if (is_tree(first->target))
-            grown.fetch_add(index.memory_bytes() - before, std::memory_order_relaxed);
-        });
-    branch_bytes_ += grown.load(std::memory_order_relaxed);
-    // `waiting_` is sorted by target now: each index once.
-    for (std::size_t i = 0; i < waiting_.size(); ++i) {
-      const std::uint32_t target = waiting_[i].target;
-      if (i > 0 && waiting_[i - 1].target == target) continue;
+  /// Prepares the merges of the buffers that `add` filled since the last call (each index's
+  /// merge includes every point appended so far). Every index then answers as inserting one by
+  /// one would have made it, once `commit_merges` has run.
+  void prepare_merges() {
+    for (const std::uint32_t target : filled_)
       if (auto job = index_of(target).prepare_merge()) merging_.push_back({target, *job});
-    }
-    waiting_.clear();
+    filled_.clear();
   }
 
-  /// The merges `flush_inserts` prepared: each may be run on any thread, concurrently with
+  /// The merges `prepare_merges` prepared: each may be run on any thread, concurrently with
   /// each other and with `pick`, until `commit_merges`.
   void merge_jobs(std::vector<PreparedMerge>& out) const {
     for (const auto& [target, job] : merging_) out.push_back(job);
@@ -283,15 +265,10 @@ class RrtExpander {
   struct Mode {
     Index index;  ///< every node of the mode, under its tree node id
     bool active = false;
-    std::size_t count = 0;  ///< nodes of the mode, those waiting for `flush_inserts` included
-  };
-  /// A node waiting for `flush_inserts`: target 2 s is mode slot s's index, 2 t + 1 tree t's.
-  struct Waiting {
-    std::uint32_t target;
-    std::uint32_t id;
-    CompactState<D> point;
+    std::size_t count = 0;  ///< nodes of the mode
   };
 
+  /// An index by number: 2 s is mode slot s's index, 2 t + 1 tree t's.
   static std::uint32_t mode_target(std::uint32_t slot) { return 2 * slot; }
   static std::uint32_t tree_target(std::uint32_t tree) { return 2 * tree + 1; }
   static bool is_tree(std::uint32_t target) { return (target & 1U) != 0; }
@@ -300,14 +277,13 @@ class RrtExpander {
   }
 
   void insert(std::uint32_t target, const CompactState<D>& point, std::uint32_t id) {
-    if (defer_) {
-      waiting_.push_back({target, id, point});
-      return;
-    }
     Index& index = index_of(target);
     const std::size_t before = index.memory_bytes();
     index.insert(point, id);
     if (is_tree(target)) branch_bytes_ += index.memory_bytes() - before;  // modulo 2^64
+    // Listed once per filling: a committed merge empties the buffer (nothing is appended
+    // between a prepare and its commit).
+    if (defer_ && index.buffered() == index_params_.buffer_size) filled_.push_back(target);
   }
   struct Tree {
     Index index;         ///< the nodes of one branch in one mode
@@ -359,7 +335,7 @@ class RrtExpander {
   std::size_t branch_bytes_ = 0;  ///< the branch trees' indices and the branches' tree lists
   bool last_local_ = false;
   bool defer_ = false;
-  std::vector<Waiting> waiting_;
+  std::vector<std::uint32_t> filled_;  ///< indices whose buffer filled since `prepare_merges`
   std::vector<std::pair<std::uint32_t, PreparedMerge>> merging_;  ///< (target, job), prepared
 };
 

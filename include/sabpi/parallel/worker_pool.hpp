@@ -143,29 +143,4 @@ class WorkerPool {
   std::vector<std::jthread> workers_;  ///< last: joined before the rest is destroyed
 };
 
-/// A `for_each(n, body)` on the calling thread alone: body(0), ..., body(n - 1).
-struct SerialForEach {
-  template <class Body>
-  void operator()(std::size_t n, Body&& body) const {
-    for (std::size_t i = 0; i < n; ++i) body(i);
-  }
-};
-
-/// Sorts `items` stably by `key(item)` and calls `body(first, last)` once per run of items
-/// with equal keys (pointers into `items`), the runs spread by `for_each(count, f)` (calls
-/// f(0) ... f(count - 1), perhaps on several threads: `WorkerPool::for_each`, say). Within a
-/// run the items keep their order: what the deferred inserts into independent indices need.
-template <class Item, class Key, class ForEach, class Body>
-void for_each_group(std::vector<Item>& items, Key&& key, ForEach&& for_each, Body&& body) {
-  if (items.empty()) return;
-  std::stable_sort(items.begin(), items.end(),
-                   [&](const Item& a, const Item& b) { return key(a) < key(b); });
-  std::vector<std::size_t> starts;
-  for (std::size_t i = 0; i < items.size(); ++i)
-    if (i == 0 || key(items[i]) != key(items[i - 1])) starts.push_back(i);
-  starts.push_back(items.size());
-  for_each(starts.size() - 1,
-           [&](std::size_t g) { body(items.data() + starts[g], items.data() + starts[g + 1]); });
-}
-
 }  // namespace sabpi

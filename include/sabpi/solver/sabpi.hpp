@@ -179,19 +179,13 @@ struct SolveResult {
   Statistics statistics;
 };
 
-/// An expander that can file a batch's nodes and insert them into its indices later, on
-/// several threads (`RrtExpander::defer_inserts`, `flush_inserts`): optional, it shortens the
-/// serial part of a parallel batch.
+/// An expander whose indices can defer their merges (`RrtExpander::defer_merges`,
+/// `prepare_merges`, `merge_jobs`, `commit_merges`): optional, the index rebuilds then run
+/// beside the next batch's steps on all threads instead of in the serial join.
 template <class X>
-concept DeferringExpander = requires(X& e) {
-  e.defer_inserts(true);
-  e.flush_inserts(SerialForEach{});
-};
-
-/// An expander whose indices defer their merges along with the inserts (`RrtExpander`):
-/// optional, the merges then run beside the next batch's steps instead of on their own.
-template <class X>
-concept MergingExpander = DeferringExpander<X> && requires(X& e, std::vector<PreparedMerge>& v) {
+concept MergingExpander = requires(X& e, std::vector<PreparedMerge>& v) {
+  e.defer_merges(true);
+  e.prepare_merges();
   e.merge_jobs(v);
   e.commit_merges();
 };
@@ -202,10 +196,11 @@ concept MergingExpander = DeferringExpander<X> && requires(X& e, std::vector<Pre
 struct ParallelProfile {
   /// Picking and propagating, and the last batch's index merges beside them: on all threads.
   double parallel_seconds = 0;
-  /// Putting those merges in place and joining the tree: on one.
+  /// Putting those merges in place and joining the tree (the new nodes appended to the
+  /// indices): on one.
   double serial_seconds = 0;
-  /// The new nodes into the indices (one thread per index) and an iteration's last merges.
-  double insert_seconds = 0;
+  /// Preparing the batch's index merges (on one thread) and running an iteration's last ones.
+  double merge_seconds = 0;
   std::uint64_t batches = 0;
 
   /// serial / (serial + parallel), or 0 before any batch.
@@ -308,7 +303,7 @@ class BeliefTreePlanner {
     if (const unsigned threads = params_.resolved_threads(); threads >= 2) {
       if constexpr (parallel_capable) {
         pool_ = std::make_unique<WorkerPool>(threads);
-        if constexpr (DeferringExpander<E>) expander_.defer_inserts(true);
+        if constexpr (MergingExpander<E>) expander_.defer_merges(true);
       } else {
         throw ValidationError("params.threads", detail::to_text(params_.threads),
                               "this planner's expander or sampler cannot run on several threads "
@@ -333,7 +328,7 @@ class BeliefTreePlanner {
     profile_ = {};
     pending_replays_.clear();
     replay_budget_.clear();
-    witness_waiting_.clear();
+    witness_filled_.clear();
     merges_.clear();
     witness_merging_.clear();
     if constexpr (requires(std::vector<RegionMask> v) { problem_.model.prepare_progress(v); }) {
@@ -536,7 +531,7 @@ class BeliefTreePlanner {
   /// `max_replay_steps` in all, as sequential replays.
   void explore_in_batches(std::chrono::steady_clock::time_point deadline) requires
       parallel_capable {
-    flush_inserts();  // the root's, filed by `reset`
+    prepare_merges();  // any merge that an insert outside the batches called for
     for (std::size_t done = 0; done < params_.k && expander_.size() > 0;) {
       const std::size_t fresh = std::min(SolverParams::parallel_batch, params_.k - done);
       steps_.clear();
@@ -563,11 +558,11 @@ class BeliefTreePlanner {
         if ((full = tree_.num_nodes() >= node_cap_)) break;
       }
       const auto t2 = std::chrono::steady_clock::now();
-      flush_inserts();
+      prepare_merges();
       const auto t3 = std::chrono::steady_clock::now();
       profile_.parallel_seconds += std::chrono::duration<double>(t1 - t0).count();
       profile_.serial_seconds += std::chrono::duration<double>(t2 - t1).count();
-      profile_.insert_seconds += std::chrono::duration<double>(t3 - t2).count();
+      profile_.merge_seconds += std::chrono::duration<double>(t3 - t2).count();
       ++profile_.batches;
       done += fresh;
       if (full || t3 >= deadline) break;
@@ -576,7 +571,7 @@ class BeliefTreePlanner {
     const auto t0 = std::chrono::steady_clock::now();
     pool_->for_each(merges_.size(), [this](std::size_t j) { merges_[j].run(); });
     commit_merges();
-    profile_.insert_seconds +=
+    profile_.merge_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -588,32 +583,24 @@ class BeliefTreePlanner {
     merges_.clear();
   }
 
-  /// The batch's new nodes join the expander's indices and its new witnesses theirs, each
-  /// index on one thread, in the order they were filed (so the same as one by one).
-  void flush_inserts() {
-    const auto for_each = [this](std::size_t n, auto&& body) { pool_->for_each(n, body); };
-    if constexpr (DeferringExpander<E>) expander_.flush_inserts(for_each);
-    for_each_group(
-        witness_waiting_, [](const WaitingWitness& w) { return w.mode; }, for_each,
-        [this](const WaitingWitness* first, const WaitingWitness* last) {
-          for (const WaitingWitness* w = first; w != last; ++w)
-            witnesses_[w->mode].insert(compact(tree_.node(w->node).data.x), w->node);
-        });
-    // The merges the inserts call for, to run beside the next batch's steps (the witness
-    // indices' after the expander's; `witness_waiting_` is sorted by mode now).
-    if constexpr (MergingExpander<E>) expander_.merge_jobs(merges_);
-    for (std::size_t i = 0; i < witness_waiting_.size(); ++i) {
-      const std::uint32_t m = witness_waiting_[i].mode;
-      if (i > 0 && witness_waiting_[i - 1].mode == m) continue;
+  /// The merges the batch's inserts call for (the expander's, then the witness indices'), to
+  /// run beside the next batch's steps, the largest first (their order only balances the
+  /// threads: each builds its own index).
+  void prepare_merges() {
+    if constexpr (MergingExpander<E>) {
+      expander_.prepare_merges();
+      expander_.merge_jobs(merges_);
+    }
+    for (const std::uint32_t m : witness_filled_) {
       if (auto job = witnesses_[m].prepare_merge()) {
         merges_.push_back(*job);
         witness_merging_.push_back(m);
       }
     }
-    std::stable_sort(
-        merges_.begin(), merges_.end(),
-        [](const PreparedMerge& a, const PreparedMerge& b) { return a.points > b.points; });
-    witness_waiting_.clear();
+    witness_filled_.clear();
+    std::sort(merges_.begin(), merges_.end(), [](const PreparedMerge& a, const PreparedMerge& b) {
+      return a.points > b.points;
+    });
   }
 
   /// The pending replay nodes become the first steps of the batch (in the order they were
@@ -869,12 +856,12 @@ class BeliefTreePlanner {
         const std::uint32_t m = mode_of(n);
         while (witnesses_.size() <= m) {
           witnesses_.emplace_back(WitnessIndex(metric_));
-          witnesses_.back().defer_merges(pool_ != nullptr);  // `flush_inserts` prepares them
+          witnesses_.back().defer_merges(pool_ != nullptr);  // `prepare_merges` prepares them
         }
-        if (pool_)
-          witness_waiting_.push_back({m, n});  // `flush_inserts` files it
-        else
-          witnesses_[m].insert(compact(node.data.x), n);
+        WitnessIndex& index = witnesses_[m];
+        index.insert(compact(node.data.x), n);
+        // Listed once per filling, as `RrtExpander` does.
+        if (pool_ && index.buffered() == index.params().buffer_size) witness_filled_.push_back(m);
       }
       if (node.parent == no_id) return;
       n = tree_.action(node.parent).parent;
@@ -1000,11 +987,7 @@ class BeliefTreePlanner {
   std::vector<std::uint32_t> replay_budget_;    ///< per replay under way: actions it may add
   std::vector<NodeId> renumber_;
   std::vector<std::uint32_t> budget_scratch_;  ///< the renumbered budgets, swapped in
-  struct WaitingWitness {
-    std::uint32_t mode;
-    NodeId node;
-  };
-  std::vector<WaitingWitness> witness_waiting_;
+  std::vector<std::uint32_t> witness_filled_;  ///< witness indices whose buffer filled
   std::vector<PreparedMerge> merges_;           ///< index merges to run with the next batch
   std::vector<std::uint32_t> witness_merging_;  ///< the witness indices among them
   std::unique_ptr<WorkerPool> pool_;            ///< threads >= 2 only

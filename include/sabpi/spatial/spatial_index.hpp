@@ -250,6 +250,8 @@ class SpatialIndex {
 
   /// The number of stored points.
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
+  /// The points waiting in the buffer (all of them without a box bound).
+  [[nodiscard]] std::size_t buffered() const noexcept { return buffer_.size(); }
   /// Whether no point is stored.
   [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
   /// The id of the i-th stored point (i < size()), in an order fixed by the sequence of
