@@ -150,8 +150,9 @@ TEST_SUITE("parallel") {
     }
   }
 
-  TEST_CASE("an RrtExpander with deferred merges prepares each filled index once and answers "
-            "exact queries as one that merges at once") {
+  TEST_CASE(
+      "an RrtExpander with deferred merges prepares each filled index once and answers "
+      "exact queries as one that merges at once") {
     using Robot = sabpi::Integrated<sabpi::SingleIntegrator<2>>;
     sabpi::SingleIntegratorParams<2> p;
     p.position_lower = {0, 0};
@@ -205,7 +206,8 @@ TEST_SUITE("parallel") {
       deferred.activate(1);
       sabpi::Rng a(batch);
       sabpi::Rng b(batch);
-      for (int q = 0; q < 50; ++q) REQUIRE(at_once.pick(a, sampler).id == deferred.pick(b, sampler).id);
+      for (int q = 0; q < 50; ++q)
+        REQUIRE(at_once.pick(a, sampler).id == deferred.pick(b, sampler).id);
     }
     CHECK(merged > 40);
     CHECK(deferred.size() == at_once.size());

@@ -598,9 +598,8 @@ class BeliefTreePlanner {
       }
     }
     witness_filled_.clear();
-    std::sort(merges_.begin(), merges_.end(), [](const PreparedMerge& a, const PreparedMerge& b) {
-      return a.points > b.points;
-    });
+    std::sort(merges_.begin(), merges_.end(),
+              [](const PreparedMerge& a, const PreparedMerge& b) { return a.points > b.points; });
   }
 
   /// The pending replay nodes become the first steps of the batch (in the order they were
@@ -986,8 +985,8 @@ class BeliefTreePlanner {
   std::vector<PendingReplay> pending_replays_;  ///< for the next batch, in order
   std::vector<std::uint32_t> replay_budget_;    ///< per replay under way: actions it may add
   std::vector<NodeId> renumber_;
-  std::vector<std::uint32_t> budget_scratch_;  ///< the renumbered budgets, swapped in
-  std::vector<std::uint32_t> witness_filled_;  ///< witness indices whose buffer filled
+  std::vector<std::uint32_t> budget_scratch_;   ///< the renumbered budgets, swapped in
+  std::vector<std::uint32_t> witness_filled_;   ///< witness indices whose buffer filled
   std::vector<PreparedMerge> merges_;           ///< index merges to run with the next batch
   std::vector<std::uint32_t> witness_merging_;  ///< the witness indices among them
   std::unique_ptr<WorkerPool> pool_;            ///< threads >= 2 only
