@@ -808,7 +808,9 @@ class BeliefTreePlanner {
     }
     tree_.backup(a);
     if constexpr (Selection::bandit) {
-      witness_.resize(tree_.num_nodes(), false);
+      // One flag per new outcome: `push_back` is inline, `resize` of a `vector<bool>` a
+      // generic bit-range insert (3 % of a two-thread Rock-Sample solve); the same capacities.
+      while (witness_.size() < tree_.num_nodes()) witness_.push_back(false);
       if (tree_.node(n).best == a) record_witnesses(n);
     }
     // New nodes join the subtree being grown; a guard starts a new mode, an observation with
