@@ -349,14 +349,16 @@ TEST_SUITE("spatial") {
     std::uint32_t id = 0;
     for (int batch = 0; batch < 400; ++batch) {
       const std::uint32_t n = rng.index(40);
+      int fills = 0;  // inserts that reported a full buffer: once per filling
       for (std::uint32_t i = 0; i < n; ++i) {
         const Vec4 p = rng.cube<Vec4>();
-        index.insert(p, id);
+        fills += index.insert(p, id) ? 1 : 0;
         brute.insert(p, id);
         ++id;
       }
       const auto job = index.prepare_merge();
       CHECK(!index.prepare_merge());  // one at a time
+      REQUIRE(fills == (job ? 1 : 0));
       if (job) {
         ++merged;
         std::thread builder([&] { job->run(); });

@@ -279,11 +279,9 @@ class RrtExpander {
   void insert(std::uint32_t target, const CompactState<D>& point, std::uint32_t id) {
     Index& index = index_of(target);
     const std::size_t before = index.memory_bytes();
-    index.insert(point, id);
+    const bool filled = index.insert(point, id);                          // deferred merges only
     if (is_tree(target)) branch_bytes_ += index.memory_bytes() - before;  // modulo 2^64
-    // Listed once per filling: a committed merge empties the buffer (nothing is appended
-    // between a prepare and its commit).
-    if (defer_ && index.buffered() == index_params_.buffer_size) filled_.push_back(target);
+    if (filled) filled_.push_back(target);
   }
   struct Tree {
     Index index;         ///< the nodes of one branch in one mode

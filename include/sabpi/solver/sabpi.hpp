@@ -531,7 +531,6 @@ class BeliefTreePlanner {
   /// `max_replay_steps` in all, as sequential replays.
   void explore_in_batches(std::chrono::steady_clock::time_point deadline) requires
       parallel_capable {
-    prepare_merges();  // any merge that an insert outside the batches called for
     for (std::size_t done = 0; done < params_.k && expander_.size() > 0;) {
       const std::size_t fresh = std::min(SolverParams::parallel_batch, params_.k - done);
       steps_.clear();
@@ -859,10 +858,7 @@ class BeliefTreePlanner {
           witnesses_.emplace_back(WitnessIndex(metric_));
           witnesses_.back().defer_merges(pool_ != nullptr);  // `prepare_merges` prepares them
         }
-        WitnessIndex& index = witnesses_[m];
-        index.insert(compact(node.data.x), n);
-        // Listed once per filling, as `RrtExpander` does.
-        if (pool_ && index.buffered() == index.params().buffer_size) witness_filled_.push_back(m);
+        if (witnesses_[m].insert(compact(node.data.x), n)) witness_filled_.push_back(m);
       }
       if (node.parent == no_id) return;
       n = tree_.action(node.parent).parent;

@@ -162,14 +162,19 @@ class SpatialIndex {
   }
 
   /// Adds `point` under `id` (ids need not be unique or dense; `no_neighbor` is reserved).
-  /// O(log^2 n) amortised.
-  void insert(const P& point, std::uint32_t id) {
+  /// O(log^2 n) amortised. With deferred merges, returns true when this insert filled the
+  /// buffer: the owner's cue to call `prepare_merge` once its appends are done. Once per
+  /// filling, since a committed merge empties the buffer (the owner appends nothing between a
+  /// prepare and its commit). Otherwise false.
+  bool insert(const P& point, std::uint32_t id) {
     assert(id != no_neighbor);
     buffer_.push_back({point, id});
     ++size_;
     if constexpr (uses_tree) {
-      if ((merge_ & defer_bit) == 0 && buffer_.size() >= params_.buffer_size) flush_buffer();
+      if ((merge_ & defer_bit) != 0) return buffer_.size() == params_.buffer_size;
+      if (buffer_.size() >= params_.buffer_size) flush_buffer();
     }
+    return false;
   }
 
   /// Replaces the contents by `items`, a range of `(point, id)` pairs (anything that a
@@ -250,8 +255,6 @@ class SpatialIndex {
 
   /// The number of stored points.
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
-  /// The points waiting in the buffer (all of them without a box bound).
-  [[nodiscard]] std::size_t buffered() const noexcept { return buffer_.size(); }
   /// Whether no point is stored.
   [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
   /// The id of the i-th stored point (i < size()), in an order fixed by the sequence of
