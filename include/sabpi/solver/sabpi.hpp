@@ -326,8 +326,6 @@ class BeliefTreePlanner {
     rng_.reseed(params_.seed);
     stats_ = {};
     profile_ = {};
-    pending_replays_.clear();
-    replay_budget_.clear();
     witness_filled_.clear();
     merges_.clear();
     witness_merging_.clear();
@@ -438,29 +436,28 @@ class BeliefTreePlanner {
   const SolverParams& params() const { return params_; }
 
  private:
-  /// One propagation of a parallel batch (`explore_in_batches`): a fresh Explore step, or
-  /// the next action of a replay under way.
+  /// A propagation done ahead for a replay (`speculate_replay`): the action `followed`
+  /// applied from `from`. The replay uses it where it applies that action from that very
+  /// state and belief, the propagation's only inputs besides the model's regions.
+  struct SpeculatedAction {
+    ActionId followed;
+    BeliefNode<State> from;
+    Propagated<State> end;
+  };
+  /// One Explore step of a parallel batch (`explore_in_batches`): its pick, and the
+  /// propagations it calls for.
   struct ProposedStep {
-    enum Kind : std::uint8_t { fresh, skip, extend, replay_first, replay_next, replay_ended };
+    enum Kind : std::uint8_t { fresh, skip, extend, replay };
     Kind kind = fresh;
     bool local = false;
     NodeId node = 0;
-    NodeId witness = no_id;     ///< a replay's: the node whose action is applied
-    ActionId followed = no_id;  ///< a replay's: that action
-    std::uint32_t replay = 0;   ///< replay_next: which replay (`replay_budget_`)
-    std::uint64_t seed = 0;     ///< fresh: its generator's seed
+    NodeId witness = no_id;  ///< a replay's: the witness it follows
+    std::uint64_t seed = 0;  ///< its generator's seed
     Control u = Control::Zero();
     std::uint32_t max_steps = 0;
     Propagated<State> end{};
-    Statistics counts;  ///< the propagation's counters, added to the solver's in order
-  };
-  /// A replay's next node to grow (next batch): an outcome of the action that replayed
-  /// `followed`; its witness is chosen in the parallel phase, as `replay_outcomes` does.
-  struct PendingReplay {
-    NodeId node;
-    ActionId followed;
-    std::uint32_t replay;
-    bool local;
+    std::vector<SpeculatedAction> replayed;  ///< a replay's: its actions' propagations
+    Statistics counts;  ///< the propagations' counters, added to the solver's in order
   };
 
   /// An expander that takes index knobs gets the approximation; any other, the dynamics alone.
@@ -520,25 +517,21 @@ class BeliefTreePlanner {
   }
 
   /// The k Explore steps of an iteration on several threads, `parallel_batch` at a time.
-  /// Each fresh step of a batch gets a generator of its own, seeded in order from the
-  /// planner's; all of a batch's steps pick their node and propagate their control on the
-  /// tree as the batch found it, in parallel (nothing is written but the step's own record),
-  /// then join the tree in order on this thread. Each step thus depends on the seed and its
-  /// place alone, never on the thread that ran it. A step whose node reached value 1 earlier
-  /// in its batch is skipped, as one that reached it since it was filed. A replay advances one
-  /// action per outcome and batch: its actions of the next level join the next batch (those
-  /// left at the end of an iteration, the next iteration's first batch), up to
-  /// `max_replay_steps` in all, as sequential replays.
+  /// Each step of a batch gets a generator of its own, seeded in order from the planner's;
+  /// all of a batch's steps pick their node and propagate their control on the tree as the
+  /// batch found it, in parallel (nothing is written but the step's own record), then join
+  /// the tree in order on this thread. Each step thus depends on the seed and its place
+  /// alone, never on the thread that ran it. A step whose node reached value 1 earlier in its
+  /// batch is skipped, as one that reached it since it was filed. A replay joins whole, as in
+  /// `replay`: its propagations were done ahead in the parallel phase along the witness's
+  /// sub-policy (`speculate_replay`), and the join uses each one that matches the node it
+  /// grows, propagating only the others.
   void explore_in_batches(std::chrono::steady_clock::time_point deadline) requires
       parallel_capable {
     for (std::size_t done = 0; done < params_.k && expander_.size() > 0;) {
       const std::size_t fresh = std::min(SolverParams::parallel_batch, params_.k - done);
-      steps_.clear();
-      queue_pending_replays();
-      for (std::size_t j = 0; j < fresh; ++j) {
-        ProposedStep& p = steps_.emplace_back();
-        p.seed = rng_();
-      }
+      steps_.resize(fresh);  // kept, not cleared: the replays' lists keep their room
+      for (ProposedStep& p : steps_) p.seed = rng_();
       const auto t0 = std::chrono::steady_clock::now();
       // The last batch's index merges run beside this one's steps, the largest first (the
       // steps query the indices as they were: the same points, so the same answers).
@@ -601,48 +594,11 @@ class BeliefTreePlanner {
               [](const PreparedMerge& a, const PreparedMerge& b) { return a.points > b.points; });
   }
 
-  /// The pending replay nodes become the first steps of the batch (in the order they were
-  /// filed); replays out of budget end, and the budgets of the rest are renumbered densely.
-  void queue_pending_replays() {
-    renumber_.assign(replay_budget_.size(), no_id);
-    std::vector<std::uint32_t>& budgets = budget_scratch_;
-    budgets.clear();
-    for (const PendingReplay& r : pending_replays_) {
-      if (replay_budget_[r.replay] == 0 || !expandable(r.node)) continue;
-      if (renumber_[r.replay] == no_id) {
-        renumber_[r.replay] = static_cast<std::uint32_t>(budgets.size());
-        budgets.push_back(replay_budget_[r.replay]);
-      }
-      ProposedStep& p = steps_.emplace_back();
-      p.kind = ProposedStep::replay_next;
-      p.local = r.local;
-      p.node = r.node;
-      p.followed = r.followed;
-      p.replay = renumber_[r.replay];
-    }
-    std::swap(replay_budget_, budgets);
-    pending_replays_.clear();
-  }
-
   /// The parallel half of a batch's step: reads the tree, the beliefs and the indices, writes
   /// only `p`.
   void propose(ProposedStep& p) const requires parallel_capable {
-    const auto run = [&] {
-      p.end = propagate(problem_.dynamics, problem_.model, tree_.node(p.node).data, p.u,
-                        p.max_steps, params_.dt, p.counts);
-    };
-    if (p.kind == ProposedStep::replay_next) {
-      const NodeId next = replay_witness(p.node, p.followed);
-      p.followed = next == no_id ? no_id : tree_.node(next).best;
-      if (p.followed == no_id) {
-        p.kind = ProposedStep::replay_ended;
-        return;
-      }
-      p.witness = next;
-      p.u = tree_.action(p.followed).data.u;
-      p.max_steps = tree_.action(p.followed).data.steps;
-      return run();
-    }
+    p.replayed.clear();
+    p.counts = {};
     Rng rng(p.seed);
     const ExpanderPick pick = expander_.pick(rng, sampler_);
     p.node = pick.id;
@@ -654,28 +610,56 @@ class BeliefTreePlanner {
         const NodeId z = better_witness(p.node);
         if (z != no_id) {
           p.witness = z;
-          p.followed = tree_.node(z).best;
-          if (p.followed == no_id) return;
-          p.u = tree_.action(p.followed).data.u;
-          p.max_steps = tree_.action(p.followed).data.steps;
-          p.kind = ProposedStep::replay_first;
-          return run();
+          p.kind = ProposedStep::replay;
+          return speculate_replay(p);
         }
       }
     }
     p.u = sampler_.sample_control(rng);
     p.max_steps = steps_for(sampler_.sample_duration(rng, params_.t_prop), params_.dt);
     p.kind = ProposedStep::extend;
-    run();
+    p.end = propagate(problem_.dynamics, problem_.model, tree_.node(p.node).data, p.u, p.max_steps,
+                      params_.dt, p.counts);
   }
 
-  /// The serial half: the step joins the tree; a replay files its next actions.
+  /// A replay of witness `p.witness` from `p.node`, planned and propagated ahead on the tree
+  /// as the batch found it: the witness's best action from the node, then, depth first, for
+  /// each outcome the witness's action had (the outcomes a replayed action has when it sees
+  /// what the witness saw), the action `replay` would choose there, from where the action
+  /// before it ended. The join applies the plan where its outcomes are as planned (the same
+  /// state and belief) and chooses and propagates itself elsewhere. At most
+  /// `max_replay_steps` actions, as the replay itself.
+  void speculate_replay(ProposedStep& p) const requires parallel_capable {
+    std::vector<std::pair<ActionId, BeliefNode<State>>> stack;
+    if (const ActionId best = tree_.node(p.witness).best; best != no_id)
+      stack.push_back({best, tree_.node(p.node).data});
+    while (!stack.empty() && p.replayed.size() < max_replay_steps) {
+      const auto [followed, from] = stack.back();
+      stack.pop_back();
+      const auto& act = tree_.action(followed).data;
+      const Propagated<State> end = propagate(problem_.dynamics, problem_.model, from, act.u,
+                                              act.steps, params_.dt, p.counts);
+      p.replayed.push_back({followed, from, end});
+      if (end.steps == 0) continue;
+      const auto [w0, w1] = tree_.children(followed);
+      for (NodeId v = w1; v-- > w0;) {  // the last first, as `replay_from`
+        const BeliefId b = tree_.node(v).data.belief;
+        const double value = Semantics::leaf(problem_.model, b).value;  // a new node's
+        if (!expandable_at(end.x, b, value)) continue;
+        const NodeId next = replay_witness_at(end.x, b, value, followed);
+        if (next == no_id) continue;
+        if (const ActionId a = tree_.node(next).best; a != no_id)
+          stack.push_back({a, BeliefNode<State>{end.x, b}});
+      }
+    }
+  }
+
+  /// The serial half: the step joins the tree.
   void take(const ProposedStep& p) {
     stats_.integration_steps += p.counts.integration_steps;
     stats_.non_finite += p.counts.non_finite;
     stats_.truncated += p.counts.truncated;
     stats_.zero_length += p.counts.zero_length;
-    std::uint32_t replay = p.replay;
     switch (p.kind) {
       case ProposedStep::fresh:
       case ProposedStep::skip:
@@ -688,29 +672,16 @@ class BeliefTreePlanner {
         }
         attach(p.node, p.u, p.end, p.local);
         return;
-      case ProposedStep::replay_first:
+      case ProposedStep::replay:
         // The witness must still hold more than the node, whose value may have risen.
         if (!improvable(p.node) ||
             !(tree_.node(p.witness).value.value > tree_.node(p.node).value.value + 1e-12)) {
           ++stats_.skipped;
           return;
         }
-        ++stats_.replays;
-        replay = static_cast<std::uint32_t>(replay_budget_.size());
-        replay_budget_.push_back(max_replay_steps - 1);
-        break;
-      case ProposedStep::replay_next:
-        if (replay_budget_[replay] == 0) return;  // spent earlier in this batch
-        --replay_budget_[replay];
-        break;
-      case ProposedStep::replay_ended:
+        replay_from(p.node, p.witness, p.local, &p.replayed);
         return;
     }
-    const ActionId a = attach(p.node, p.u, p.end, p.local);
-    if (a == no_id) return;
-    const auto [c0, c1] = tree_.children(a);
-    for (NodeId c = c1; c-- > c0;)
-      if (expandable(c)) pending_replays_.push_back({c, p.followed, replay, p.local});
   }
 
   void refresh_value() {
@@ -739,10 +710,16 @@ class BeliefTreePlanner {
 
   /// A node the Explore step may pick: improvable, and not stuck (`StuckAwareDynamics`).
   bool expandable(NodeId n) const {
+    const auto& node = tree_.node(n);
+    return expandable_at(node.data.x, node.data.belief, node.value.value);
+  }
+
+  /// `expandable` for a node at x with belief b and value `value` (that may not exist yet).
+  bool expandable_at(const State& x, BeliefId b, double value) const {
     if constexpr (StuckAwareDynamics<D>) {
-      if (problem_.dynamics.stuck(tree_.node(n).data.x, params_.dt)) return false;
+      if (problem_.dynamics.stuck(x, params_.dt)) return false;
     }
-    return improvable(n);
+    return Semantics::improvable(problem_.model, b, value);
   }
 
   bool any_expandable() const {
@@ -865,24 +842,21 @@ class BeliefTreePlanner {
     }
   }
 
-  /// The mode of node n if it has one yet (`mode_of` without creating it: thread-safe).
-  std::optional<std::uint32_t> find_mode(NodeId n) const {
-    const auto& d = tree_.node(n).data;
-    const auto it = mode_of_.find(ModeKey{d.belief, problem_.model.occupancy(d.x)});
-    if (it == mode_of_.end()) return std::nullopt;
-    return it->second;
-  }
-
   /// The witness of n's mode nearest to n, if it holds more than n; else no_id (also when n
   /// has no mode yet). Creates nothing: safe on several threads.
   NodeId better_witness(NodeId n) const {
-    const auto mode = find_mode(n);
-    if (!mode) return no_id;
-    const std::uint32_t m = *mode;
-    const auto& d = tree_.node(n).data;
+    const auto& node = tree_.node(n);
+    return better_witness_at(node.data.x, node.data.belief, node.value.value);
+  }
+
+  /// `better_witness` for a node at x with belief b and value `value` (that may not exist yet).
+  NodeId better_witness_at(const State& x, BeliefId b, double value) const {
+    const auto it = mode_of_.find(ModeKey{b, problem_.model.occupancy(x)});
+    if (it == mode_of_.end()) return no_id;
+    const std::uint32_t m = it->second;
     if (m >= witnesses_.size() || witnesses_[m].empty()) return no_id;
-    const NodeId z = witnesses_[m].nearest(compact(d.x));
-    return tree_.node(z).value.value > tree_.node(n).value.value + 1e-12 ? z : no_id;
+    const NodeId z = witnesses_[m].nearest(compact(x));
+    return tree_.node(z).value.value > value + 1e-12 ? z : no_id;
   }
 
   /// Replays from n the policy of a better witness z of n's mode: z's best action is applied
@@ -897,52 +871,96 @@ class BeliefTreePlanner {
   bool replay(NodeId n, bool local) {
     const NodeId z = better_witness(n);
     if (z == no_id) return false;
-    ++stats_.replays;
-    replay_stack_.clear();
-    replay_stack_.push_back({n, z});
-    std::uint32_t budget = max_replay_steps;
-    while (!replay_stack_.empty() && budget > 0 && tree_.num_nodes() < node_cap_) {
-      const auto [m, w] = replay_stack_.back();
-      replay_stack_.pop_back();
-      const ActionId best = tree_.node(w).best;
-      if (best == no_id) continue;
-      --budget;
-      const ActionId a = extend(m, tree_.action(best).data.u, tree_.action(best).data.steps, local);
-      if (a == no_id) continue;
-      replay_outcomes(a, best, replay_stack_);
-    }
+    replay_from(n, z, local, nullptr);
     return true;
   }
 
-  /// The replay's next pairs (node to grow, witness to follow) after action `a` replayed
-  /// action `followed`, for each outcome of a that can still grow and has a witness to follow
-  /// (`replay_witness`). Appended last outcome first (a stack then pops the first first).
-  void replay_outcomes(ActionId a, ActionId followed, std::vector<std::pair<NodeId, NodeId>>& out) {
-    const auto [c0, c1] = tree_.children(a);
-    for (NodeId c = c1; c-- > c0;) {
-      if (!expandable(c)) continue;
-      if (const NodeId next = replay_witness(c, followed); next != no_id) out.push_back({c, next});
+  /// The replay of witness z from node n (`replay`). With `plan` (`speculate_replay`), an
+  /// outcome that has an action planned from its very state and belief applies it, with the
+  /// propagation done there; the others choose and propagate here, as without a plan.
+  void replay_from(NodeId n, NodeId z, bool local, const std::vector<SpeculatedAction>* plan) {
+    ++stats_.replays;
+    replay_stack_.clear();
+    const SpeculatedAction* first =
+        plan && !plan->empty() && plan->front().from.x == tree_.node(n).data.x ? &plan->front()
+                                                                               : nullptr;
+    replay_stack_.push_back({n, z, first});
+    std::size_t cursor = 0;
+    std::uint32_t budget = max_replay_steps;
+    while (!replay_stack_.empty() && budget > 0 && tree_.num_nodes() < node_cap_) {
+      const ReplayItem item = replay_stack_.back();
+      replay_stack_.pop_back();
+      const ActionId best = item.planned ? item.planned->followed : tree_.node(item.witness).best;
+      if (best == no_id) continue;
+      --budget;
+      const auto& act = tree_.action(best).data;
+      const ActionId a = item.planned ? attach(item.node, act.u, item.planned->end, local)
+                                      : extend(item.node, act.u, act.steps, local);
+      if (a == no_id) continue;
+      const auto [c0, c1] = tree_.children(a);
+      for (NodeId c = c1; c-- > c0;) {  // the last first: the first is popped first
+        if (!expandable(c)) continue;
+        if (plan) {
+          if (const SpeculatedAction* s = find_planned(*plan, tree_.node(c).data, cursor)) {
+            replay_stack_.push_back({c, no_id, s});
+            continue;
+          }
+        }
+        if (const NodeId next = replay_witness(c, best); next != no_id)
+          replay_stack_.push_back({c, next, nullptr});
+      }
     }
+  }
+
+  /// The action `plan` holds for a node of this state and belief, or nullptr. The plan is in
+  /// the replay's own order, so the search starts after the last one found.
+  static const SpeculatedAction* find_planned(const std::vector<SpeculatedAction>& plan,
+                                              const BeliefNode<State>& at, std::size_t& cursor) {
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      const std::size_t j = (cursor + i) % plan.size();
+      if (plan[j].from.belief == at.belief && plan[j].from.x == at.x) {
+        cursor = j + 1;
+        return &plan[j];
+      }
+    }
+    return nullptr;
   }
 
   /// What a replay's outcome c (of an action that replayed `followed`) follows next: the
   /// outcome of `followed` that reached c's mode, if it holds more than c, else the nearest
   /// better witness of c's mode; no_id if neither. Creates nothing: safe on several threads.
   NodeId replay_witness(NodeId c, ActionId followed) const {
-    if (const auto mode = find_mode(c)) {
-      const auto [w0, w1] = tree_.children(followed);
-      for (NodeId v = w0; v < w1; ++v)
-        if (find_mode(v) == mode && tree_.node(v).value.value > tree_.node(c).value.value + 1e-12)
-          return v;
+    const auto& node = tree_.node(c);
+    return replay_witness_at(node.data.x, node.data.belief, node.value.value, followed);
+  }
+
+  /// `replay_witness` for a node at x with belief b and value `value` (that may not exist
+  /// yet). Two nodes share a mode when they share its key, so the outcomes of `followed` are
+  /// compared by key, without a lookup each.
+  NodeId replay_witness_at(const State& x, BeliefId b, double value, ActionId followed) const {
+    const RegionMask occupancy = problem_.model.occupancy(x);
+    if (!mode_of_.contains(ModeKey{b, occupancy})) return no_id;  // no mode, so no witness
+    const auto [w0, w1] = tree_.children(followed);
+    for (NodeId v = w0; v < w1; ++v) {
+      const auto& w = tree_.node(v);
+      if (w.data.belief == b && w.value.value > value + 1e-12 &&
+          problem_.model.occupancy(w.data.x) == occupancy)
+        return v;
     }
-    return better_witness(c);
+    return better_witness_at(x, b, value);
   }
 
   static CompactState<D> compact(const State& x) { return x.template cast<float>(); }
 
   /// The longest replay of one Explore step, in actions (over all its branches).
   static constexpr std::uint32_t max_replay_steps = 256;
-  std::vector<std::pair<NodeId, NodeId>> replay_stack_;  ///< (node to grow, witness to follow)
+  /// A replay's next node to grow, with the witness it follows or the action planned for it.
+  struct ReplayItem {
+    NodeId node;
+    NodeId witness;
+    const SpeculatedAction* planned;
+  };
+  std::vector<ReplayItem> replay_stack_;
 
   Problem<D, M> problem_;
   SolverParams params_;
@@ -980,10 +998,6 @@ class BeliefTreePlanner {
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 
   std::vector<ProposedStep> steps_;
-  std::vector<PendingReplay> pending_replays_;  ///< for the next batch, in order
-  std::vector<std::uint32_t> replay_budget_;    ///< per replay under way: actions it may add
-  std::vector<NodeId> renumber_;
-  std::vector<std::uint32_t> budget_scratch_;   ///< the renumbered budgets, swapped in
   std::vector<std::uint32_t> witness_filled_;   ///< witness indices whose buffer filled
   std::vector<PreparedMerge> merges_;           ///< index merges to run with the next batch
   std::vector<std::uint32_t> witness_merging_;  ///< the witness indices among them
