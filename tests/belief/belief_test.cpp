@@ -389,6 +389,40 @@ TEST_SUITE("belief") {
     }
   }
 
+  TEST_CASE("looking beliefs up stores nothing and finds what the updates stored") {
+    static_assert(sabpi::BeliefLookup<Model>);
+    Model m = rock_model(two_rocks());
+    const BeliefId b0 = m.initial_belief(outside);
+    std::vector<sabpi::BeliefEntry> scratch;
+    std::vector<ObservationOutcome> found, staged;
+    const RegionMask both = obs_a | obs_b;
+    // Nothing stored yet: nothing found, and the lookups add nothing.
+    CHECK_FALSE(m.find_after_letter(b0, sample_region, scratch).has_value());
+    CHECK_FALSE(m.find_after_observations(b0, obs_a, found, staged, scratch));
+    CHECK_FALSE(m.find_after_observations(b0, both, found, staged, scratch));
+    CHECK(m.num_beliefs() == 1);
+    // A flow step that changes no automaton state leads to a stored belief: b0 itself.
+    CHECK(m.find_after_letter(b0, 0, scratch) == std::optional<BeliefId>(b0));
+    // Once stored, the same ids (and outcomes, in order) as the updates that stored them.
+    const BeliefId s = m.after_letter(b0, sample_region);
+    CHECK(m.find_after_letter(b0, sample_region, scratch) == std::optional<BeliefId>(s));
+    for (const RegionMask regions : {obs_a, both}) {
+      std::vector<ObservationOutcome> stored;
+      m.after_observations(b0, regions, stored);
+      const std::size_t n = m.num_beliefs();
+      REQUIRE(m.find_after_observations(b0, regions, found, staged, scratch));
+      CHECK(m.num_beliefs() == n);
+      REQUIRE(found.size() == stored.size());
+      for (std::size_t i = 0; i < stored.size(); ++i) {
+        CHECK(found[i].belief == stored[i].belief);
+        CHECK(found[i].code == stored[i].code);
+        CHECK(found[i].probability == stored[i].probability);
+      }
+    }
+    // Observing a region after the jump: that posterior is not stored.
+    CHECK_FALSE(m.find_after_observations(s, obs_a, found, staged, scratch));
+  }
+
   TEST_CASE("two regions observed in one step: product outcomes and their codes") {
     SUBCASE("two boolean looks at rock0 (0.8 then 0.9): code = o_a + 2 o_b") {
       Model m = rock_model(two_rocks());

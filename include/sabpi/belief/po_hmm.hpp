@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -166,49 +167,34 @@ class PoHmm {
 
   /// The DFA jump at a letter guard: every q(e) steps on the letter of `occupancy` under e.
   BeliefId after_letter(BeliefId b, RegionMask occupancy) {
-    const Record rec = records_[b];
-    scratch_.clear();
-    for (std::size_t i = 0; i < rec.count; ++i) {
-      BeliefEntry entry = arena_[rec.offset + i];
-      entry.q = automaton_step(entry.q, occupancy, entry.env);
-      scratch_.push_back(entry);
-    }
-    return intern(rec.memory);
+    return letter_jump(b, occupancy, scratch_,
+                       [this](std::uint64_t memory) { return intern(memory); });
   }
 
   /// The observations of every region in `regions` (lowest index first): one outcome per
   /// joint result with P > 0, with the Bayes-updated belief and the memory bits set.
   void after_observations(BeliefId b, RegionMask regions, std::vector<ObservationOutcome>& out) {
-    out.clear();
-    out.push_back({0, 1.0, b});
-    std::uint32_t radix = 1;
-    for (RegionMask rest = regions; rest; rest &= rest - 1) {
-      const auto k = static_cast<std::size_t>(std::countr_zero(rest));
-      const ObservationModel& z = observation_[k].model;
-      staged_.clear();
-      for (const ObservationOutcome& prev : out) {
-        for (std::size_t o = 0; o < z.num_outcomes(); ++o) {
-          const Record rec = records_[prev.belief];
-          scratch_.clear();
-          double p_o = 0;
-          for (std::size_t i = 0; i < rec.count; ++i) {
-            BeliefEntry entry = arena_[rec.offset + i];
-            entry.p *= z(o, entry.env, environment_.size());
-            if (entry.p > 0) {
-              p_o += entry.p;
-              scratch_.push_back(entry);
-            }
-          }
-          if (p_o <= 0) continue;
-          for (auto& entry : scratch_) entry.p /= p_o;
-          const BeliefId next = intern(rec.memory | (std::uint64_t{1} << k));
-          staged_.push_back(
-              {prev.code + static_cast<std::uint32_t>(o) * radix, prev.probability * p_o, next});
-        }
-      }
-      radix *= static_cast<std::uint32_t>(z.num_outcomes());
-      out.swap(staged_);
-    }
+    bayes_update(b, regions, out, staged_, scratch_,
+                 [this](std::uint64_t memory) { return intern(memory); });
+  }
+
+  /// `after_letter` if the belief it leads to is stored already, else nothing; stores nothing
+  /// (safe on several threads while nothing is stored). `scratch` is working room.
+  std::optional<BeliefId> find_after_letter(BeliefId b, RegionMask occupancy,
+                                            std::vector<BeliefEntry>& scratch) const {
+    const BeliefId id = letter_jump(b, occupancy, scratch,
+                                    [&](std::uint64_t memory) { return find(memory, scratch); });
+    return id == none_ ? std::nullopt : std::optional<BeliefId>(id);
+  }
+
+  /// `after_observations` if every belief it leads to is stored already (then true), else
+  /// false; stores nothing (safe on several threads while nothing is stored). `staged` and
+  /// `scratch` are working room.
+  bool find_after_observations(BeliefId b, RegionMask regions, std::vector<ObservationOutcome>& out,
+                               std::vector<ObservationOutcome>& staged,
+                               std::vector<BeliefEntry>& scratch) const {
+    return bayes_update(b, regions, out, staged, scratch,
+                        [&](std::uint64_t memory) { return find(memory, scratch); });
   }
 
   double accepted_mass(BeliefId b) const { return records_[b].accepted; }
@@ -394,22 +380,87 @@ class PoHmm {
     return h;
   }
 
+  /// The DFA jump of belief b at a letter guard, into `scratch`, then `store(memory)`'s id for
+  /// it (`intern`, or `find`: none_ when absent).
+  template <class Store>
+  BeliefId letter_jump(BeliefId b, RegionMask occupancy, std::vector<BeliefEntry>& scratch,
+                       Store&& store) const {
+    const Record rec = records_[b];
+    scratch.clear();
+    for (std::size_t i = 0; i < rec.count; ++i) {
+      BeliefEntry entry = arena_[rec.offset + i];
+      entry.q = automaton_step(entry.q, occupancy, entry.env);
+      scratch.push_back(entry);
+    }
+    return store(rec.memory);
+  }
+
+  /// The Bayes update of `after_observations`, each outcome's belief built in `scratch` and
+  /// named by `store(memory)`; false (out incomplete) as soon as `store` answers none_.
+  template <class Store>
+  bool bayes_update(BeliefId b, RegionMask regions, std::vector<ObservationOutcome>& out,
+                    std::vector<ObservationOutcome>& staged, std::vector<BeliefEntry>& scratch,
+                    Store&& store) const {
+    out.clear();
+    out.push_back({0, 1.0, b});
+    std::uint32_t radix = 1;
+    for (RegionMask rest = regions; rest; rest &= rest - 1) {
+      const auto k = static_cast<std::size_t>(std::countr_zero(rest));
+      const ObservationModel& z = observation_[k].model;
+      staged.clear();
+      for (const ObservationOutcome& prev : out) {
+        for (std::size_t o = 0; o < z.num_outcomes(); ++o) {
+          const Record rec = records_[prev.belief];
+          scratch.clear();
+          double p_o = 0;
+          for (std::size_t i = 0; i < rec.count; ++i) {
+            BeliefEntry entry = arena_[rec.offset + i];
+            entry.p *= z(o, entry.env, environment_.size());
+            if (entry.p > 0) {
+              p_o += entry.p;
+              scratch.push_back(entry);
+            }
+          }
+          if (p_o <= 0) continue;
+          for (auto& entry : scratch) entry.p /= p_o;
+          const BeliefId next = store(rec.memory | (std::uint64_t{1} << k));
+          if (next == none_) return false;
+          staged.push_back(
+              {prev.code + static_cast<std::uint32_t>(o) * radix, prev.probability * p_o, next});
+        }
+      }
+      radix *= static_cast<std::uint32_t>(z.num_outcomes());
+      out.swap(staged);
+    }
+    return true;
+  }
+
+  /// The stored belief equal to `entries` with `memory`, or none_.
+  BeliefId find(std::uint64_t memory, std::span<const BeliefEntry> entries) const {
+    return find(memory, entries, index_.find(hash_of(memory, entries)));
+  }
+
+  template <class It>
+  BeliefId find(std::uint64_t memory, std::span<const BeliefEntry> entries, It found) const {
+    if (found == index_.end()) return none_;
+    for (BeliefId id = found->second; id != none_; id = next_same_hash_[id]) {
+      const Record& rec = records_[id];
+      if (rec.memory != memory || rec.count != entries.size()) continue;
+      bool same = true;
+      for (std::size_t i = 0; i < rec.count && same; ++i) {
+        const BeliefEntry& a = arena_[rec.offset + i];
+        same = a.env == entries[i].env && a.q == entries[i].q && a.p == entries[i].p;
+      }
+      if (same) return id;
+    }
+    return none_;
+  }
+
   /// Stores scratch_ with `memory` unless an identical belief exists; returns its id.
   BeliefId intern(std::uint64_t memory) {
     const std::uint64_t h = hash_of(memory, scratch_);
     const auto found = index_.find(h);
-    if (found != index_.end()) {
-      for (BeliefId id = found->second; id != none_; id = next_same_hash_[id]) {
-        const Record& rec = records_[id];
-        if (rec.memory != memory || rec.count != scratch_.size()) continue;
-        bool same = true;
-        for (std::size_t i = 0; i < rec.count && same; ++i) {
-          const BeliefEntry& a = arena_[rec.offset + i];
-          same = a.env == scratch_[i].env && a.q == scratch_[i].q && a.p == scratch_[i].p;
-        }
-        if (same) return id;
-      }
-    }
+    if (const BeliefId id = find(memory, scratch_, found); id != none_) return id;
     Record rec{memory, arena_.size(), static_cast<std::uint32_t>(scratch_.size()), 0, 0, 0, 0, -1};
     for (const auto& entry : scratch_) {
       const double d = distance_to_acceptance(entry.q);

@@ -7,6 +7,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -258,6 +259,21 @@ concept BeliefModel = std::copy_constructible<M> &&
   { cm.unvisited_observations(x, regions) } -> std::same_as<RegionMask>;
   { cm.sample_observations(regions, e, rng) } -> std::convertible_to<std::uint32_t>;
   { cm.is_accepting(q) } -> std::convertible_to<bool>;
+};
+
+/// \brief Optional: a `BeliefModel` that names, storing nothing, the beliefs a guard leads to
+/// when they are stored already: `find_after_letter(b, occupancy, scratch)` (an optional id)
+/// and `find_after_observations(b, regions, out, staged, scratch)` (false if one is missing),
+/// const, safe on several threads while nothing is stored; `scratch` and `staged` are the
+/// caller's working room. The parallel solver's replay plans use them to follow the outcomes a
+/// replayed action will have (docs/parallel.md); without them a plan assumes the witness's.
+/// Satisfied by: `PoHmm`.
+template <class M>
+concept BeliefLookup = BeliefModel<M> &&
+    requires(const M& cm, BeliefId b, RegionMask regions, std::vector<ObservationOutcome>& out,
+             std::vector<BeliefEntry>& scratch) {
+  { cm.find_after_letter(b, regions, scratch) } -> std::same_as<std::optional<BeliefId>>;
+  { cm.find_after_observations(b, regions, out, out, scratch) } -> std::same_as<bool>;
 };
 
 /// \brief A `BeliefModel` over the states of the robot `D`: `M::State` is `D::State`.

@@ -436,10 +436,10 @@ class BeliefTreePlanner {
   const SolverParams& params() const { return params_; }
 
  private:
-  /// A propagation done ahead for a replay (`speculate_replay`): the action `followed`
-  /// applied from `from`. The replay uses it where it applies that action from that very
-  /// state and belief, the propagation's only inputs besides the model's regions.
-  struct SpeculatedAction {
+  /// An action of a replay planned ahead (`plan_replay`): `followed` applied from `from`, and
+  /// where its propagation ended. The replay takes it for a node of that very state and
+  /// belief, the propagation's only inputs besides the model's regions.
+  struct PlannedAction {
     ActionId followed;
     BeliefNode<State> from;
     Propagated<State> end;
@@ -456,7 +456,7 @@ class BeliefTreePlanner {
     Control u = Control::Zero();
     std::uint32_t max_steps = 0;
     Propagated<State> end{};
-    std::vector<SpeculatedAction> replayed;  ///< a replay's: its actions' propagations
+    std::vector<PlannedAction> plan;  ///< a replay's: its actions, propagated ahead
     Statistics counts;  ///< the propagations' counters, added to the solver's in order
   };
 
@@ -523,9 +523,9 @@ class BeliefTreePlanner {
   /// the tree in order on this thread. Each step thus depends on the seed and its place
   /// alone, never on the thread that ran it. A step whose node reached value 1 earlier in its
   /// batch is skipped, as one that reached it since it was filed. A replay joins whole, as in
-  /// `replay`: its propagations were done ahead in the parallel phase along the witness's
-  /// sub-policy (`speculate_replay`), and the join uses each one that matches the node it
-  /// grows, propagating only the others.
+  /// `replay`: it was planned, with its propagations, in the parallel phase (`plan_replay`),
+  /// and the join follows the plan where the tree is as planned, choosing and propagating
+  /// itself elsewhere.
   void explore_in_batches(std::chrono::steady_clock::time_point deadline) requires
       parallel_capable {
     for (std::size_t done = 0; done < params_.k && expander_.size() > 0;) {
@@ -597,7 +597,7 @@ class BeliefTreePlanner {
   /// The parallel half of a batch's step: reads the tree, the beliefs and the indices, writes
   /// only `p`.
   void propose(ProposedStep& p) const requires parallel_capable {
-    p.replayed.clear();
+    p.plan.clear();
     p.counts = {};
     Rng rng(p.seed);
     const ExpanderPick pick = expander_.pick(rng, sampler_);
@@ -611,7 +611,7 @@ class BeliefTreePlanner {
         if (z != no_id) {
           p.witness = z;
           p.kind = ProposedStep::replay;
-          return speculate_replay(p);
+          return plan_replay(p);
         }
       }
     }
@@ -624,26 +624,27 @@ class BeliefTreePlanner {
 
   /// A replay of witness `p.witness` from `p.node`, planned and propagated ahead on the tree
   /// as the batch found it: the witness's best action from the node, then, depth first, for
-  /// each outcome the witness's action had (the outcomes a replayed action has when it sees
-  /// what the witness saw), the action `replay` would choose there, from where the action
-  /// before it ended. The join applies the plan where its outcomes are as planned (the same
-  /// state and belief) and chooses and propagates itself elsewhere. At most
-  /// `max_replay_steps` actions, as the replay itself.
-  void speculate_replay(ProposedStep& p) const requires parallel_capable {
+  /// each outcome that action will have (`planned_outcomes`), the action `replay` would choose
+  /// there, propagated from where the action before it ended. The join (`replay_from`)
+  /// follows the plan where its outcomes are as planned (the same state and belief) and
+  /// chooses and propagates itself elsewhere. At most `max_replay_steps` actions, as the
+  /// replay itself.
+  void plan_replay(ProposedStep& p) const requires parallel_capable {
     std::vector<std::pair<ActionId, BeliefNode<State>>> stack;
+    PlanScratch work;
     if (const ActionId best = tree_.node(p.witness).best; best != no_id)
       stack.push_back({best, tree_.node(p.node).data});
-    while (!stack.empty() && p.replayed.size() < max_replay_steps) {
+    while (!stack.empty() && p.plan.size() < max_replay_steps) {
       const auto [followed, from] = stack.back();
       stack.pop_back();
       const auto& act = tree_.action(followed).data;
       const Propagated<State> end = propagate(problem_.dynamics, problem_.model, from, act.u,
                                               act.steps, params_.dt, p.counts);
-      p.replayed.push_back({followed, from, end});
+      p.plan.push_back({followed, from, end});
       if (end.steps == 0) continue;
-      const auto [w0, w1] = tree_.children(followed);
-      for (NodeId v = w1; v-- > w0;) {  // the last first, as `replay_from`
-        const BeliefId b = tree_.node(v).data.belief;
+      planned_outcomes(from.belief, end, followed, work);
+      for (auto i = work.beliefs.size(); i-- > 0;) {  // the last first, as `replay_from`
+        const BeliefId b = work.beliefs[i];
         const double value = Semantics::leaf(problem_.model, b).value;  // a new node's
         if (!expandable_at(end.x, b, value)) continue;
         const NodeId next = replay_witness_at(end.x, b, value, followed);
@@ -651,6 +652,40 @@ class BeliefTreePlanner {
         if (const ActionId a = tree_.node(next).best; a != no_id)
           stack.push_back({a, BeliefNode<State>{end.x, b}});
       }
+    }
+  }
+
+  /// Working room of `planned_outcomes`.
+  struct PlanScratch {
+    std::vector<BeliefId> beliefs;
+    std::vector<ObservationOutcome> outcomes;
+    std::vector<ObservationOutcome> staged;
+    std::vector<BeliefEntry> entries;
+  };
+
+  /// The beliefs of the outcomes a planned action will have, in `work.beliefs`, in the order
+  /// `attach` adds them: with a `BeliefLookup` model the model's, if it has them all stored
+  /// (else none: a new belief has no witness yet); with another, those of the witness's action
+  /// `followed`.
+  void planned_outcomes(BeliefId from, const Propagated<State>& end, ActionId followed,
+                        PlanScratch& work) const {
+    work.beliefs.clear();
+    if constexpr (BeliefLookup<M>) {
+      const auto& model = problem_.model;
+      std::optional<BeliefId> b = from;
+      if (end.occupancy != end.from_occupancy)
+        b = model.find_after_letter(*b, end.occupancy, work.entries);
+      if (b && end.observations == 0) {
+        work.beliefs.push_back(*b);
+        return;
+      }
+      if (b && model.find_after_observations(*b, end.observations, work.outcomes, work.staged,
+                                             work.entries))
+        for (const ObservationOutcome& o : work.outcomes) work.beliefs.push_back(o.belief);
+      // else a belief no node has yet: no witness to follow there, nothing to plan
+    } else {
+      const auto [w0, w1] = tree_.children(followed);
+      for (NodeId v = w0; v < w1; ++v) work.beliefs.push_back(tree_.node(v).data.belief);
     }
   }
 
@@ -679,7 +714,7 @@ class BeliefTreePlanner {
           ++stats_.skipped;
           return;
         }
-        replay_from(p.node, p.witness, p.local, &p.replayed);
+        replay_from(p.node, p.witness, p.local, &p.plan);
         return;
     }
   }
@@ -875,13 +910,13 @@ class BeliefTreePlanner {
     return true;
   }
 
-  /// The replay of witness z from node n (`replay`). With `plan` (`speculate_replay`), an
+  /// The replay of witness z from node n (`replay`). With `plan` (`plan_replay`), an
   /// outcome that has an action planned from its very state and belief applies it, with the
   /// propagation done there; the others choose and propagate here, as without a plan.
-  void replay_from(NodeId n, NodeId z, bool local, const std::vector<SpeculatedAction>* plan) {
+  void replay_from(NodeId n, NodeId z, bool local, const std::vector<PlannedAction>* plan) {
     ++stats_.replays;
     replay_stack_.clear();
-    const SpeculatedAction* first =
+    const PlannedAction* first =
         plan && !plan->empty() && plan->front().from.x == tree_.node(n).data.x ? &plan->front()
                                                                                : nullptr;
     replay_stack_.push_back({n, z, first});
@@ -901,7 +936,7 @@ class BeliefTreePlanner {
       for (NodeId c = c1; c-- > c0;) {  // the last first: the first is popped first
         if (!expandable(c)) continue;
         if (plan) {
-          if (const SpeculatedAction* s = find_planned(*plan, tree_.node(c).data, cursor)) {
+          if (const PlannedAction* s = find_planned(*plan, tree_.node(c).data, cursor)) {
             replay_stack_.push_back({c, no_id, s});
             continue;
           }
@@ -914,8 +949,8 @@ class BeliefTreePlanner {
 
   /// The action `plan` holds for a node of this state and belief, or nullptr. The plan is in
   /// the replay's own order, so the search starts after the last one found.
-  static const SpeculatedAction* find_planned(const std::vector<SpeculatedAction>& plan,
-                                              const BeliefNode<State>& at, std::size_t& cursor) {
+  static const PlannedAction* find_planned(const std::vector<PlannedAction>& plan,
+                                           const BeliefNode<State>& at, std::size_t& cursor) {
     for (std::size_t i = 0; i < plan.size(); ++i) {
       const std::size_t j = (cursor + i) % plan.size();
       if (plan[j].from.belief == at.belief && plan[j].from.x == at.x) {
@@ -958,7 +993,7 @@ class BeliefTreePlanner {
   struct ReplayItem {
     NodeId node;
     NodeId witness;
-    const SpeculatedAction* planned;
+    const PlannedAction* planned;
   };
   std::vector<ReplayItem> replay_stack_;
 
