@@ -447,8 +447,8 @@ class BeliefTreePlanner {
   /// One Explore step of a parallel batch (`explore_in_batches`): its pick, and the
   /// propagations it calls for.
   struct ProposedStep {
-    enum Kind : std::uint8_t { fresh, skip, extend, replay };
-    Kind kind = fresh;
+    enum Kind : std::uint8_t { skip, extend, replay };
+    Kind kind = skip;
     bool local = false;
     NodeId node = 0;
     NodeId witness = no_id;  ///< a replay's: the witness it follows
@@ -524,8 +524,8 @@ class BeliefTreePlanner {
   /// alone, never on the thread that ran it. A step whose node reached value 1 earlier in its
   /// batch is skipped, as one that reached it since it was filed. A replay joins whole, as in
   /// `replay`: it was planned, with its propagations, in the parallel phase (`plan_replay`),
-  /// and the join follows the plan where the tree is as planned, choosing and propagating
-  /// itself elsewhere.
+  /// and the join follows the plan where the replay's outcomes are those planned, choosing
+  /// and propagating itself elsewhere.
   void explore_in_batches(std::chrono::steady_clock::time_point deadline) requires
       parallel_capable {
     for (std::size_t done = 0; done < params_.k && expander_.size() > 0;) {
@@ -696,7 +696,6 @@ class BeliefTreePlanner {
     stats_.truncated += p.counts.truncated;
     stats_.zero_length += p.counts.zero_length;
     switch (p.kind) {
-      case ProposedStep::fresh:
       case ProposedStep::skip:
         ++stats_.skipped;
         return;
