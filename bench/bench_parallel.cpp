@@ -9,8 +9,12 @@
 // that added an action) over its seconds. The converged value of a problem is the highest final
 // value of all its runs in this benchmark (every run is anytime, and the longest budget is the
 // same for all); a run's time to 0.99 is when its value first reached 0.99 times that, from the
-// progress callback, or missing when it did not within the budget. The runs alternate thread
-// counts seed by seed, so that a change of machine load hits all counts alike.
+// progress callback, or missing when it did not within the budget. "Nodes to 0.99" is the tree's
+// size at that moment: the same for the same seed and thread count whatever the machine's load,
+// so it compares how fast the trees of two thread counts converge per step, without the timing
+// noise (a run that did not reach counts with its final size, so the median stays a lower
+// bound). The runs alternate thread counts seed by seed, so that a change of machine load hits
+// all counts alike.
 //
 // The serial fraction is measured, not assumed: the solver times the parallel part of its
 // batches (picking and propagating on all threads), the serial part (joining the tree on one)
@@ -51,7 +55,13 @@ struct Run {
   double steps_per_second = 0;
   double final_value = 0;
   double serial_work = 0;
-  std::vector<std::pair<double, double>> trace;  ///< (seconds, value) at every rise
+  std::size_t final_nodes = 0;
+  struct Rise {
+    double seconds;
+    double value;
+    std::size_t nodes;
+  };
+  std::vector<Rise> trace;  ///< at every rise of the value
 };
 
 template <class P>
@@ -63,10 +73,11 @@ Run run(P problem, unsigned threads, std::uint64_t seed, double seconds) {
   sabpi::Limits limits;
   limits.seconds = seconds;
   Run out;
-  out.trace.push_back({0, solver.value()});
+  out.trace.push_back({0, solver.value(), solver.tree().num_nodes()});
   const auto result = solver.solve(limits, [&](const sabpi::Progress& p) {
-    if (p.value > out.trace.back().second) out.trace.push_back({p.seconds, p.value});
+    if (p.value > out.trace.back().value) out.trace.push_back({p.seconds, p.value, p.nodes});
   });
+  out.final_nodes = solver.tree().num_nodes();
   out.seconds = result.seconds;
   out.final_value = result.value;
   out.steps_per_second = static_cast<double>(result.statistics.expansions) / result.seconds;
@@ -85,9 +96,10 @@ Run run_named(const std::string& name, unsigned threads, std::uint64_t seed, dou
   throw std::invalid_argument("unknown problem '" + name + "'");
 }
 
-std::optional<double> time_to(const Run& r, double target) {
-  for (const auto& [t, v] : r.trace)
-    if (v >= target - 1e-12) return t;
+/// The first rise of run r to `target` or above, if any.
+std::optional<Run::Rise> reaching(const Run& r, double target) {
+  for (const Run::Rise& rise : r.trace)
+    if (rise.value >= target - 1e-12) return rise;
   return std::nullopt;
 }
 
@@ -142,15 +154,16 @@ int main(int argc, char** argv) try {
 
     std::map<unsigned, double> rate, reach;
     for (const auto& [t, rs] : runs) {
-      std::vector<double> rates, times, finals, serial;
+      std::vector<double> rates, times, nodes, finals, serial;
       std::size_t reached = 0;
       for (const Run& r : rs) {
         rates.push_back(r.steps_per_second);
         finals.push_back(r.final_value);
         serial.push_back(r.serial_work);
-        const auto at = time_to(r, target);
+        const auto at = reaching(r, target);
         // a run that did not reach counts as the budget: the median stays an upper bound then
-        times.push_back(at ? *at : seconds);
+        times.push_back(at ? at->seconds : seconds);
+        nodes.push_back(static_cast<double>(at ? at->nodes : r.final_nodes));
         reached += at.has_value();
       }
       rate[t] = median(rates);
@@ -168,21 +181,23 @@ int main(int argc, char** argv) try {
       j["time_to_099"] = reach[t];
       j["reached_099"] = reached;
       j["speedup_time_to_099"] = reach[thread_counts.front()] / reach[t];
+      j["nodes_to_099"] = median(nodes);
       j["median_final_value"] = median(finals);
       j["serial_work"] = s;
       j["amdahl_16"] = t > 1 ? amdahl(16) : std::nan("");
       std::cout << j.dump() << std::endl;
-      table.push_back("| " + name + " | " + std::to_string(t) + " | " + fixed(rate[t], 0) + " | " +
-                      fixed(rate[t] / rate[thread_counts.front()], 2) + " | " + fixed(reach[t], 2) +
-                      " (" + std::to_string(reached) + "/" + std::to_string(seeds) + ") | " +
-                      fixed(reach[thread_counts.front()] / reach[t], 2) + " | " +
-                      (t > 1 ? fixed(100 * s, 1) + " % | " + fixed(amdahl(16), 1) : "- | -") +
-                      " |");
+      table.push_back(
+          "| " + name + " | " + std::to_string(t) + " | " + fixed(rate[t], 0) + " | " +
+          fixed(rate[t] / rate[thread_counts.front()], 2) + " | " + fixed(reach[t], 2) + " (" +
+          std::to_string(reached) + "/" + std::to_string(seeds) + ") | " +
+          fixed(reach[thread_counts.front()] / reach[t], 2) + " | " + fixed(median(nodes), 0) +
+          " | " + (t > 1 ? fixed(100 * s, 1) + " % | " + fixed(amdahl(16), 1) : "- | -") + " |");
     }
   }
-  std::cout << "\n| problem | threads | Explore steps/s (median) | speed-up | time to 0.99 "
-               "(median s, runs that reached) | speed-up | serial share of the work | Amdahl "
-               "bound at 16 threads |\n|---|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "\n| problem | threads | Explore steps/s (median) | speed-up | time to 0.99 "
+         "(median s, runs that reached) | speed-up | nodes to 0.99 (median) | serial share "
+         "of the work | Amdahl bound at 16 threads |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : table) std::cout << row << '\n';
   return 0;
 } catch (const std::exception& e) {
