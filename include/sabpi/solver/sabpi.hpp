@@ -444,6 +444,15 @@ class BeliefTreePlanner {
     BeliefNode<State> from;
     Propagated<State> end;
   };
+  /// Working room of `plan_replay` and `planned_outcomes`.
+  struct PlanScratch {
+    std::vector<std::pair<ActionId, BeliefNode<State>>> stack;  ///< (action to apply, from)
+    std::vector<BeliefId> beliefs;
+    std::vector<ObservationOutcome> outcomes;
+    std::vector<ObservationOutcome> staged;
+    std::vector<BeliefEntry> entries;
+  };
+
   /// One Explore step of a parallel batch (`explore_in_batches`): its pick, and the
   /// propagations it calls for.
   struct ProposedStep {
@@ -457,7 +466,8 @@ class BeliefTreePlanner {
     std::uint32_t max_steps = 0;
     Propagated<State> end{};
     std::vector<PlannedAction> plan;  ///< a replay's: its actions, propagated ahead
-    Statistics counts;  ///< the propagations' counters, added to the solver's in order
+    Statistics counts;    ///< the propagations' counters, added to the solver's in order
+    PlanScratch scratch;  ///< `plan_replay`'s working room, kept from batch to batch
   };
 
   /// An expander that takes index knobs gets the approximation; any other, the dynamics alone.
@@ -630,8 +640,9 @@ class BeliefTreePlanner {
   /// chooses and propagates itself elsewhere. At most `max_replay_steps` actions, as the
   /// replay itself.
   void plan_replay(ProposedStep& p) const requires parallel_capable {
-    std::vector<std::pair<ActionId, BeliefNode<State>>> stack;
-    PlanScratch work;
+    PlanScratch& work = p.scratch;
+    auto& stack = work.stack;
+    stack.clear();
     if (const ActionId best = tree_.node(p.witness).best; best != no_id)
       stack.push_back({best, tree_.node(p.node).data});
     while (!stack.empty() && p.plan.size() < max_replay_steps) {
@@ -654,14 +665,6 @@ class BeliefTreePlanner {
       }
     }
   }
-
-  /// Working room of `planned_outcomes`.
-  struct PlanScratch {
-    std::vector<BeliefId> beliefs;
-    std::vector<ObservationOutcome> outcomes;
-    std::vector<ObservationOutcome> staged;
-    std::vector<BeliefEntry> entries;
-  };
 
   /// The beliefs of the outcomes a planned action will have, in `work.beliefs`, in the order
   /// `attach` adds them: with a `BeliefLookup` model the model's, if it has them all stored
@@ -886,8 +889,11 @@ class BeliefTreePlanner {
   /// `better_witness` for a node at x with belief b and value `value` (that may not exist yet).
   NodeId better_witness_at(const State& x, BeliefId b, double value) const {
     const auto it = mode_of_.find(ModeKey{b, problem_.model.occupancy(x)});
-    if (it == mode_of_.end()) return no_id;
-    const std::uint32_t m = it->second;
+    return it == mode_of_.end() ? no_id : better_witness_in(it->second, x, value);
+  }
+
+  /// The witness of mode m nearest to x, if it holds more than `value`; else no_id.
+  NodeId better_witness_in(std::uint32_t m, const State& x, double value) const {
     if (m >= witnesses_.size() || witnesses_[m].empty()) return no_id;
     const NodeId z = witnesses_[m].nearest(compact(x));
     return tree_.node(z).value.value > value + 1e-12 ? z : no_id;
@@ -915,10 +921,8 @@ class BeliefTreePlanner {
   void replay_from(NodeId n, NodeId z, bool local, const std::vector<PlannedAction>* plan) {
     ++stats_.replays;
     replay_stack_.clear();
-    const PlannedAction* first =
-        plan && !plan->empty() && plan->front().from.x == tree_.node(n).data.x ? &plan->front()
-                                                                               : nullptr;
-    replay_stack_.push_back({n, z, first});
+    // A plan starts with z's best action from n itself (`plan_replay`).
+    replay_stack_.push_back({n, z, plan && !plan->empty() ? &plan->front() : nullptr});
     std::size_t cursor = 0;
     std::uint32_t budget = max_replay_steps;
     while (!replay_stack_.empty() && budget > 0 && tree_.num_nodes() < node_cap_) {
@@ -973,7 +977,8 @@ class BeliefTreePlanner {
   /// compared by key, without a lookup each.
   NodeId replay_witness_at(const State& x, BeliefId b, double value, ActionId followed) const {
     const RegionMask occupancy = problem_.model.occupancy(x);
-    if (!mode_of_.contains(ModeKey{b, occupancy})) return no_id;  // no mode, so no witness
+    const auto mode = mode_of_.find(ModeKey{b, occupancy});
+    if (mode == mode_of_.end()) return no_id;  // no mode, so no witness
     const auto [w0, w1] = tree_.children(followed);
     for (NodeId v = w0; v < w1; ++v) {
       const auto& w = tree_.node(v);
@@ -981,7 +986,7 @@ class BeliefTreePlanner {
           problem_.model.occupancy(w.data.x) == occupancy)
         return v;
     }
-    return better_witness_at(x, b, value);
+    return better_witness_in(mode->second, x, value);
   }
 
   static CompactState<D> compact(const State& x) { return x.template cast<float>(); }
