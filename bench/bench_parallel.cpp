@@ -16,16 +16,23 @@
 // bound). The runs alternate thread counts seed by seed, so that a change of machine load hits
 // all counts alike.
 //
-// The serial fraction is measured, not assumed: the solver times the parallel part of its
-// batches (picking and propagating on all threads), the serial part (joining the tree on one)
-// and the index merges' preparation and an iteration's last merges. `serial_work` is the serial
-// part's share of the work, the parallel part counted at its thread count: serial / (serial +
-// threads x parallel), the merge time counted serial (the iteration's last merges spread over
-// the threads, so this overstates it). Amdahl's bound for n threads is then
-// 1 / (serial_work + (1 - serial_work) / n).
+// `--trees` is SolverParams::trees: 0 (the default) grows one independent tree per thread
+// (a forest, docs/parallel.md), 1 one tree shared by all threads. A forest has no serial part
+// but the wait for its slowest tree at the end of a solve (none with a time limit); its
+// `serial_work` is the share of the threads' time in no tree's iteration
+// (`ForestProfile::idle_share`: that wait, the progress reports, starting the threads).
+//
+// For one shared tree the serial fraction is measured, not assumed: the solver times the
+// parallel part of its batches (picking and propagating on all threads), the serial part (joining
+// the tree on one) and the index merges' preparation and an iteration's last merges. `serial_work`
+// is the serial part's share of the work, the parallel part counted at its thread count: serial /
+// (serial + threads x parallel), the merge time counted serial (the iteration's last merges spread
+// over the threads, so this overstates it). Amdahl's bound for n threads is then 1 / (serial_work +
+// (1 - serial_work) / n).
 //
 // Usage: bench_parallel [--problems door-key,fork,rock-sample,fire-detection] [--seeds 3]
 //                       [--seconds 5] [--threads 1,2,...]   (default: 1, 2, 4, ... up to cores)
+//                       [--trees 0]   (0: one tree per thread; 1: one shared tree)
 // Prints one JSON object per (problem, thread count), one per line, then a Markdown table.
 
 #include <algorithm>
@@ -65,34 +72,40 @@ struct Run {
 };
 
 template <class P>
-Run run(P problem, unsigned threads, std::uint64_t seed, double seconds) {
+Run run(P problem, unsigned threads, unsigned trees, std::uint64_t seed, double seconds) {
   sabpi::SolverParams params;
   params.threads = threads;
+  params.trees = trees;
   params.seed = seed;
   sabpi::SaBPI<typename P::DynamicsType, typename P::ModelType> solver(std::move(problem), params);
   sabpi::Limits limits;
   limits.seconds = seconds;
   Run out;
-  out.trace.push_back({0, solver.value(), solver.tree().num_nodes()});
+  out.trace.push_back({0, solver.value(), solver.statistics().nodes});
   const auto result = solver.solve(limits, [&](const sabpi::Progress& p) {
     if (p.value > out.trace.back().value) out.trace.push_back({p.seconds, p.value, p.nodes});
   });
-  out.final_nodes = solver.tree().num_nodes();
+  out.final_nodes = result.statistics.nodes;
   out.seconds = result.seconds;
   out.final_value = result.value;
   out.steps_per_second = static_cast<double>(result.statistics.expansions) / result.seconds;
-  const auto& profile = solver.parallel_profile();
-  const double serial = profile.serial_seconds + profile.merge_seconds;
-  const double work = serial + threads * profile.parallel_seconds;
-  out.serial_work = work > 0 ? serial / work : 0;
+  if (solver.num_trees() > 1) {
+    out.serial_work = solver.forest_profile().idle_share();
+  } else {
+    const auto& profile = solver.parallel_profile();
+    const double serial = profile.serial_seconds + profile.merge_seconds;
+    const double work = serial + threads * profile.parallel_seconds;
+    out.serial_work = work > 0 ? serial / work : 0;
+  }
   return out;
 }
 
-Run run_named(const std::string& name, unsigned threads, std::uint64_t seed, double seconds) {
-  if (name == "door-key") return run(sabpi::door_key(), threads, seed, seconds);
-  if (name == "fork") return run(sabpi::fork(), threads, seed, seconds);
-  if (name == "rock-sample") return run(sabpi::rock_sample(), threads, seed, seconds);
-  if (name == "fire-detection") return run(sabpi::fire_detection(), threads, seed, seconds);
+Run run_named(const std::string& name, unsigned threads, unsigned trees, std::uint64_t seed,
+              double seconds) {
+  if (name == "door-key") return run(sabpi::door_key(), threads, trees, seed, seconds);
+  if (name == "fork") return run(sabpi::fork(), threads, trees, seed, seconds);
+  if (name == "rock-sample") return run(sabpi::rock_sample(), threads, trees, seed, seconds);
+  if (name == "fire-detection") return run(sabpi::fire_detection(), threads, trees, seed, seconds);
   throw std::invalid_argument("unknown problem '" + name + "'");
 }
 
@@ -133,6 +146,7 @@ int main(int argc, char** argv) try {
   const auto problems = split(args.str("problems", "door-key,fork,rock-sample,fire-detection"));
   const auto seeds = static_cast<std::uint64_t>(args.num("seeds", 3));
   const double seconds = args.num("seconds", 5);
+  const auto trees = static_cast<unsigned>(args.num("trees", 0));
   std::vector<unsigned> thread_counts;
   if (args.has("threads")) {
     for (double t : args.list("threads", {})) thread_counts.push_back(static_cast<unsigned>(t));
@@ -146,7 +160,7 @@ int main(int argc, char** argv) try {
   for (const std::string& name : problems) {
     std::map<unsigned, std::vector<Run>> runs;
     for (std::uint64_t seed = 1; seed <= seeds; ++seed)
-      for (unsigned t : thread_counts) runs[t].push_back(run_named(name, t, seed, seconds));
+      for (unsigned t : thread_counts) runs[t].push_back(run_named(name, t, trees, seed, seconds));
     double converged = 0;
     for (const auto& [t, rs] : runs)
       for (const Run& r : rs) converged = std::max(converged, r.final_value);
@@ -173,6 +187,7 @@ int main(int argc, char** argv) try {
       nlohmann::ordered_json j;
       j["problem"] = name;
       j["threads"] = t;
+      j["trees"] = trees != 0 ? trees : t;
       j["seeds"] = seeds;
       j["seconds"] = seconds;
       j["steps_per_second"] = rate[t];

@@ -70,9 +70,12 @@ TEST_SUITE("cli") {
     const Run threads = run("plan --env fork --algorithm mcts --threads 2 --iterations 1 -q 2>&1");
     CHECK(threads.status == 2);
     CHECK(threads.out.find("--threads does not apply: --algorithm mcts") != std::string::npos);
+    const Run trees = run("plan --env fork --algorithm mcts --trees 2 --iterations 1 -q 2>&1");
+    CHECK(trees.status == 2);
+    CHECK(trees.out.find("--trees does not apply: --algorithm mcts") != std::string::npos);
   }
 
-  TEST_CASE("plan --threads: any count from 2 on gives the same solve, 1 and 2 are both sound") {
+  TEST_CASE("plan --threads and --trees: the same solve for any thread count, both sound") {
     if (!have_cli()) return;
     const auto json = [](const std::string& args) {
       const Run r = run("plan --env rock-sample --iterations 6 --report json -q " + args);
@@ -84,17 +87,31 @@ TEST_SUITE("cli") {
       REQUIRE(at != std::string::npos);
       return out.substr(at, out.find(',', at) - at);
     };
-    const std::string two = json("--threads 2"), three = json("--threads 3");
+    const auto same = [&](const std::string& a, const std::string& b) {
+      for (const char* key : {"value", "nodes", "expansions", "beliefs", "policy_nodes"})
+        CHECK(field(a, key) == field(b, key));
+    };
+    // One shared tree: any thread count from 2 on.
+    const std::string two = json("--threads 2 --trees 1"), three = json("--threads 3 --trees 1");
     CHECK(field(two, "threads") == "\"threads\":2");
     CHECK(field(three, "threads") == "\"threads\":3");
-    for (const char* key : {"value", "nodes", "expansions", "beliefs", "policy_nodes"})
-      CHECK(field(two, key) == field(three, key));
+    CHECK(field(two, "trees") == "\"trees\":1");
+    same(two, three);
+    // Several trees (by default one per thread): the tree count decides, not the threads.
+    const std::string forest = json("--threads 3");
+    CHECK(field(forest, "trees") == "\"trees\":3");
+    same(forest, json("--threads 1 --trees 3"));
+    same(forest, json("--threads 2 --trees 3"));
     CHECK(field(json("--threads 1"), "threads") == "\"threads\":1");
-    // The text report names the thread count when it is not 1.
+    CHECK(field(json("--threads 1"), "trees") == "\"trees\":1");
+    // The text report names the thread and tree counts when they are not 1.
     const Run text = run("plan --env fork --iterations 2 --threads 2 -q");
-    CHECK(text.out.find(", threads 2)") != std::string::npos);
+    CHECK(text.out.find(", threads 2, trees 2)") != std::string::npos);
     const Run evaluated = run("plan --env fork --iterations 20 --threads 2 --evaluate 2000 -q");
     CHECK(evaluated.status == 0);  // status 1 if Monte Carlo left the policy
+    const Run shared =
+        run("plan --env fork --iterations 20 --threads 2 --trees 1 --evaluate 2000 -q");
+    CHECK(shared.status == 0);
   }
 
   TEST_CASE("plan: a bad output path fails before anything is replaced") {

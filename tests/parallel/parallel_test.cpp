@@ -77,9 +77,11 @@ Outcome outcome_of(const Planner& planner) {
 }
 
 template <template <class...> class Planner, class P>
-Outcome solve(P problem, unsigned threads, std::uint64_t seed, std::uint64_t iterations) {
+Outcome solve(P problem, unsigned threads, std::uint64_t seed, std::uint64_t iterations,
+              unsigned trees = 1) {
   sabpi::SolverParams params;
   params.threads = threads;
+  params.trees = trees;
   params.seed = seed;
   Planner<typename P::DynamicsType, typename P::ModelType> planner(std::move(problem), params);
   sabpi::Limits limits;
@@ -95,7 +97,7 @@ using Rrt = sabpi::KinodynamicRrt<D, M>;
 template <class D, class M>
 using SaBRS = sabpi::SaBRS<D, M>;
 
-/// Threads 2 and 4, each twice: four equal outcomes (and a tree that grew).
+/// One shared tree on threads 2 and 4, each twice: four equal outcomes (and a tree that grew).
 template <template <class...> class Planner, class Make>
 void check_reproducible(const Make& make, std::uint64_t iterations) {
   const Outcome first = solve<Planner>(make(), 2, 7, iterations);
@@ -238,6 +240,7 @@ TEST_SUITE("parallel") {
   TEST_CASE("one solve continued equals one solve of the sum of its budgets, on two threads") {
     sabpi::SolverParams params;
     params.threads = 2;
+    params.trees = 1;
     sabpi::SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> a(
         sabpi::rock_sample(), params),
         b(sabpi::rock_sample(), params);
@@ -253,6 +256,7 @@ TEST_SUITE("parallel") {
   TEST_CASE("values on several threads are sound: exact, and Monte-Carlo agrees") {
     sabpi::SolverParams params;
     params.threads = 2;
+    params.trees = 1;
     sabpi::Limits limits;
     limits.iterations = slow_build ? 4 : 20;
     sabpi::SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> rock(
@@ -273,6 +277,7 @@ TEST_SUITE("parallel") {
     if (slow_build) return;
     sabpi::SolverParams params;
     params.threads = 2;
+    params.trees = 1;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       params.seed = seed;
       sabpi::Limits limits;
@@ -291,6 +296,7 @@ TEST_SUITE("parallel") {
   TEST_CASE("limits hold on several threads") {
     sabpi::SolverParams params;
     params.threads = 2;
+    params.trees = 1;
     sabpi::SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> solver(
         sabpi::rock_sample(), params);
     sabpi::Limits limits;
@@ -312,6 +318,7 @@ TEST_SUITE("parallel") {
     const auto run = [](unsigned threads) {
       sabpi::SolverParams params;
       params.threads = threads;
+      params.trees = 1;
       sabpi::SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>,
                    sabpi::UniformSampler<sabpi::DoorKeyDynamics>, Est>
           solver(sabpi::door_key(), params);
@@ -344,9 +351,118 @@ TEST_SUITE("parallel") {
                                  CountingSampler>;
     static_assert(!Planner::parallel_capable);
     params.threads = 2;
+    params.trees = 1;
     CHECK_THROWS_WITH_AS(Planner(sabpi::door_key(), params), doctest::Contains("params.threads"),
                          sabpi::ValidationError);
     params.threads = 1;
     CHECK_NOTHROW(Planner(sabpi::door_key(), params));
+    // Several trees need no shared components: each tree is grown by one thread.
+    params.threads = 2;
+    params.trees = 0;
+    CHECK_NOTHROW(Planner(sabpi::door_key(), params));
+    params.trees = sabpi::SolverParams::max_threads + 1;
+    CHECK_THROWS_WITH_AS(params.validate(), doctest::Contains("params.trees"),
+                         sabpi::ValidationError);
+  }
+
+  TEST_CASE("several trees: tree 0 is the one-tree solve, and the threads change nothing") {
+    const std::uint64_t iterations = slow_build ? 2 : 5;
+    const auto make = [] { return sabpi::rock_sample(); };
+    const Outcome forest = solve<SaBPI>(make(), 1, 7, iterations, 3);
+    CHECK(solve<SaBPI>(make(), 2, 7, iterations, 3) == forest);
+    CHECK(solve<SaBPI>(make(), 3, 7, iterations, 3) == forest);
+    CHECK(solve<SaBPI>(make(), 3, 7, iterations, 3) == forest);
+
+    sabpi::SolverParams params;
+    params.seed = 7;
+    params.threads = 2;
+    params.trees = 3;
+    SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> three(make(),
+                                                                                       params);
+    params.threads = 1;
+    params.trees = 1;
+    SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> one(make(),
+                                                                                     params);
+    sabpi::Limits limits;
+    limits.iterations = iterations;
+    three.solve(limits);
+    one.solve(limits);
+    REQUIRE(three.num_trees() == 3);
+    CHECK(outcome_of(three.forest_tree(0)) == outcome_of(one));
+    CHECK(outcome_of(three.forest_tree(1)) != outcome_of(one));  // a seed of its own
+    CHECK(three.value() >= one.value());
+    CHECK(three.value() == three.forest_tree(three.chosen_tree()).value());
+    std::size_t nodes = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(three.forest_tree(i).value() <= three.value());
+      CHECK(three.forest_tree(i).statistics().iterations == iterations);
+      nodes += three.forest_tree(i).statistics().nodes;
+    }
+    CHECK(three.statistics().nodes == nodes);
+    CHECK_THROWS_AS((void)three.forest_tree(3), std::out_of_range);
+    CHECK(&one.forest_tree(0) == &one);
+    check_sound(three, 13);
+  }
+
+  TEST_CASE("several trees stop at the first to reach the optimum, whatever the threads") {
+    if (slow_build) return;  // hundreds of iterations; the test above runs the same code
+    const auto run = [](unsigned threads) {
+      sabpi::SolverParams params;
+      params.threads = threads;
+      params.trees = 3;
+      params.seed = 2;
+      SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>> door(sabpi::door_key(),
+                                                                                  params);
+      sabpi::Limits limits;
+      limits.iterations = 600;
+      const auto r = door.solve(limits);
+      CHECK(r.reason == sabpi::StopReason::target);
+      CHECK(r.value == 1.0);
+      // Which tree reached 1 first in time depends on the threads; the chosen one (the one
+      // that reached it after the fewest iterations) does not.
+      const auto& chosen = door.forest_tree(door.chosen_tree());
+      CHECK(chosen.value() == 1.0);
+      return std::pair{door.chosen_tree(), outcome_of(chosen)};
+    };
+    const auto first = run(1);
+    CHECK(run(3) == first);
+    CHECK(run(2) == first);
+  }
+
+  TEST_CASE("limits hold on several trees, and a progress callback that throws stops them") {
+    sabpi::SolverParams params;
+    params.threads = 2;
+    params.trees = 2;
+    SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> solver(
+        sabpi::rock_sample(), params);
+    sabpi::Limits limits;
+    limits.max_nodes = 6000;  // 3000 per tree
+    CHECK(solver.solve(limits).reason == sabpi::StopReason::nodes);
+    for (std::size_t i = 0; i < 2; ++i) {
+      CHECK(solver.forest_tree(i).statistics().nodes >= 3000);
+      CHECK(solver.forest_tree(i).statistics().nodes < 3000 + 64);
+    }
+    sabpi::Limits time;
+    time.seconds = 0.2;
+    std::uint64_t reports = 0;
+    const auto r = solver.solve(time, [&](const sabpi::Progress& p) {
+      ++reports;
+      CHECK(p.value <= 1.0);
+    });
+    CHECK(r.reason == sabpi::StopReason::time);
+    CHECK(reports > 0);
+    CHECK(solver.forest_profile().threads == 2);
+    CHECK(solver.forest_profile().busy_seconds > 0);
+    CHECK(solver.forest_profile().idle_share() < 1);
+
+    struct Stop {};
+    sabpi::Limits more;
+    more.iterations = 1000;
+    CHECK_THROWS_AS(solver.solve(more, [](const sabpi::Progress&) { throw Stop{}; }), Stop);
+    // The trees stopped within an iteration, and the solver goes on from where they are.
+    const auto before = solver.statistics().iterations;
+    more.iterations = 1;
+    CHECK(solver.solve(more).reason == sabpi::StopReason::iterations);
+    CHECK(solver.statistics().iterations == before + 2);
   }
 }

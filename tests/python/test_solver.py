@@ -107,6 +107,8 @@ def test_progress_is_reported_once_per_iteration_and_its_exception_stops_the_sol
     ({"algorithm": "rrt", "c": 1.0}, r"c does not apply: algorithm 'rrt'"),
     ({"algorithm": "mcts", "threads": 2}, r"threads does not apply: algorithm 'mcts'"),
     ({"threads": 5000}, r"params.threads = 5000: must be at most 1024"),
+    ({"algorithm": "mcts", "trees": 2}, r"trees does not apply: algorithm 'mcts'"),
+    ({"trees": 5000}, r"params.trees = 5000: must be at most 1024"),
 ])
 def test_bad_parameters_are_value_errors_naming_the_field(kwargs, message):
     with pytest.raises(ValueError, match=message):
@@ -177,13 +179,30 @@ def test_a_solve_in_another_thread_runs_and_the_solver_refuses_to_race():
 
 
 def test_threads_give_the_tools_solve_and_the_same_for_any_count_from_two(tool):
-    expected = plan(tool, "--env", "fork", "--seed", "3", "--iterations", "8", "--threads", "2")
+    # One shared tree (trees=1): the same solve for any thread count from 2 on.
+    expected = plan(tool, "--env", "fork", "--seed", "3", "--iterations", "8", "--threads", "2",
+                    "--trees", "1")
     results = []
     for threads in (2, 3):
-        solver = sabpi.Solver(sabpi.benchmark("fork"), seed=3, threads=threads)
+        solver = sabpi.Solver(sabpi.benchmark("fork"), seed=3, threads=threads, trees=1)
         assert solver.params["threads"] == threads
+        assert solver.params["trees"] == 1
         results.append(solver.solve(iterations=8))
         assert solver.value == solver.policy().value
     assert results[0].value == results[1].value == expected["value"]
     assert results[0].statistics == results[1].statistics
     assert results[0].statistics["nodes"] == expected["nodes"]
+
+
+def test_several_trees_give_the_tools_solve_whatever_the_threads(tool):
+    expected = plan(tool, "--env", "fork", "--seed", "3", "--iterations", "8", "--trees", "3")
+    one = sabpi.Solver(sabpi.benchmark("fork"), seed=3).solve(iterations=8)
+    results = []
+    for threads in (1, 3):
+        solver = sabpi.Solver(sabpi.benchmark("fork"), seed=3, threads=threads, trees=3)
+        results.append(solver.solve(iterations=8))
+        assert solver.value == solver.policy().value
+    assert results[0].value == results[1].value == expected["value"]
+    assert results[0].statistics == results[1].statistics
+    assert results[0].statistics["nodes"] == expected["nodes"]
+    assert results[0].value >= one.value  # tree 0 is the one-tree solve

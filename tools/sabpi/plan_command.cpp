@@ -206,6 +206,7 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     j["dt"] = opt.params.dt;
     j["nn_approximation"] = opt.params.nn_approximation;
     j["threads"] = opt.params.resolved_threads();
+    j["trees"] = opt.algorithm == "mcts" ? 1U : opt.params.resolved_trees();
     if (opt.algorithm == "mcts") {
       const sabpi::MctsParams& m = opt.mcts;
       j["mcts"] = {{"k_a", m.k_a},
@@ -250,6 +251,9 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
               << ", nn_approximation " << number(p.nn_approximation)
               << (p.resolved_threads() > 1 ? ", threads " + std::to_string(p.resolved_threads())
                                            : std::string())
+              << (opt.algorithm != "mcts" && p.resolved_trees() > 1
+                      ? ", trees " + std::to_string(p.resolved_trees())
+                      : std::string())
               << ")\n";
     if (opt.algorithm == "mcts") {
       const sabpi::MctsParams& m = opt.mcts;
@@ -373,12 +377,16 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                   "the Explore step's node may be up to 1 + this times farther than the nearest "
                   "(>= 0; 0: exact nearest neighbour)")
       ->default_str(number(defaults.nn_approximation));
-  cmd->add_option("--threads", opt->params.threads,
-                  "threads for the Explore steps (0: one per core). From 2 on, each iteration's "
-                  "steps run in batches on all threads and join the tree in a fixed order: any "
-                  "count from 2 on gives the same tree, which differs from 1's (docs/parallel.md)")
+  cmd->add_option("--threads", opt->params.threads, "threads for the solve (0: one per core)")
       ->check(CLI::Range(0U, sabpi::SolverParams::max_threads))
       ->default_str(std::to_string(defaults.threads));
+  cmd->add_option("--trees", opt->params.trees,
+                  "independent trees, grown side by side, each with a seed of its own; the "
+                  "best one's policy is the answer (0: one per thread). The result depends on "
+                  "the seed and the tree count, not the threads. 1 with --threads 2 or more: "
+                  "one tree shared by the threads (docs/parallel.md)")
+      ->check(CLI::Range(0U, sabpi::SolverParams::max_threads))
+      ->default_str(std::to_string(defaults.trees));
   // MCTS-PW's knobs (docs/baselines.md), named after MctsParams' fields.
   const sabpi::MctsParams mcts_defaults;
   cmd->add_option("--mcts-k-a", opt->mcts.k_a,
@@ -473,6 +481,7 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       not_for("--c", why);
       not_for("--nn-approximation", why);
       not_for("--threads", "--algorithm mcts runs on one thread");
+      not_for("--trees", "--algorithm mcts grows one tree");
     }
     if (opt->algorithm == "rrt") not_for("--c", "--algorithm rrt grows the whole tree, no bandit");
     if (opt->algorithm != "mcts")

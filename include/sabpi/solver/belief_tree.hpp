@@ -32,6 +32,24 @@ struct Statistics {
   std::size_t actions = 0;
   std::size_t beliefs = 0;
   std::size_t bytes = 0;  ///< tree, beliefs and index
+
+  /// Adds another solve's counts (a forest's trees: docs/parallel.md).
+  Statistics& operator+=(const Statistics& o) {
+    iterations += o.iterations;
+    expansions += o.expansions;
+    zero_length += o.zero_length;
+    non_finite += o.non_finite;
+    truncated += o.truncated;
+    skipped += o.skipped;
+    replays += o.replays;
+    witnesses += o.witnesses;
+    integration_steps += o.integration_steps;
+    nodes += o.nodes;
+    actions += o.actions;
+    beliefs += o.beliefs;
+    bytes += o.bytes;
+    return *this;
+  }
 };
 
 /// Node and action payloads of the belief tree. Vectors are stored `Packed` (without

@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <stop_token>
 #include <string>
 #include <thread>
@@ -31,6 +32,8 @@
 #include "sabpi/random/rng.hpp"
 #include "sabpi/sampler/uniform_sampler.hpp"
 #include "sabpi/solver/belief_tree.hpp"
+#include "sabpi/solver/limits.hpp"
+#include "sabpi/solver/tree_forest.hpp"
 #include "sabpi/spatial/spatial_index.hpp"
 #include "sabpi/tree/and_or_tree.hpp"
 
@@ -51,18 +54,27 @@ struct SolverParams {
   /// node with a better continuation (a witness), replay that witness's controls from the
   /// picked node instead of a random control (docs/semantics.md, "Replaying witnesses").
   double replay = 0.25;
-  /// Threads for the Explore steps (0: one per core, `std::thread::hardware_concurrency`).
-  /// 1 runs them one after another. From 2 on, each iteration's Explore steps run in batches
-  /// of `parallel_batch`: every step of a batch picks its node and propagates on the tree as
-  /// the batch found it, in parallel, then the batch's results join the tree one by one in a
-  /// fixed order, so any thread count from 2 on grows the same tree as any other (a tree that
-  /// differs from the one-thread tree, as another seed's would). docs/parallel.md.
+  /// Threads for the solve (0: one per core, `std::thread::hardware_concurrency`).
   unsigned threads = 1;
+  /// Independent trees (0: one per thread). From 2 on, the solve grows that many trees of the
+  /// problem side by side, each with a seed of its own, on up to `threads` threads, and
+  /// returns the best one's policy (`TreeForest`): tree 0 has `seed` and grows the one-tree
+  /// solve's tree, so the value is never below the one-tree solve's after the same
+  /// iterations, and the result depends on the seed and the number of trees, not on the
+  /// threads. Each tree holds its own memory (`Limits::max_nodes` and `max_bytes` are split
+  /// between them). 1 with threads >= 2 grows one shared tree instead: each iteration's
+  /// Explore steps run in batches of `parallel_batch`, every step of a batch picking its node
+  /// and propagating on the tree as the batch found it, in parallel, then joining the tree in
+  /// a fixed order (the same tree for any thread count from 2 on, another than one thread's).
+  /// docs/parallel.md.
+  unsigned trees = 0;
 
   /// The threads `threads` asks for (0 resolved to the number of cores, at least 1).
   [[nodiscard]] unsigned resolved_threads() const {
     return threads != 0 ? threads : std::max(1U, std::thread::hardware_concurrency());
   }
+  /// The trees `trees` asks for (0 resolved to one per thread).
+  [[nodiscard]] unsigned resolved_trees() const { return trees != 0 ? trees : resolved_threads(); }
 
   /// Throws ValidationError naming the field.
   void validate() const {
@@ -76,6 +88,8 @@ struct SolverParams {
     detail::require(replay >= 0 && replay <= 1, "params.replay", replay, "must lie in [0, 1]");
     detail::require(threads <= max_threads, "params.threads", threads,
                     "must be at most " + detail::to_text(max_threads) + " (0: one per core)");
+    detail::require(trees <= max_threads, "params.trees", trees,
+                    "must be at most " + detail::to_text(max_threads) + " (0: one per thread)");
   }
 
   static constexpr unsigned max_threads = 1024;
@@ -83,100 +97,6 @@ struct SolverParams {
   /// that existed when its batch began, so a batch must be short against the k steps of an
   /// iteration; long enough that handing it to the threads costs little (docs/parallel.md).
   static constexpr std::size_t parallel_batch = 64;
-};
-
-/// When to stop. Every limit is optional; the first one reached stops the solve. A solve
-/// also stops by itself when the value reaches 1 (`target`: nothing beats a sure success) and
-/// when no node can grow any more (`exhausted`).
-struct Limits {
-  double seconds = std::numeric_limits<double>::infinity();
-  /// Iterations that grew the tree: an iteration whose selected subtree had no node to grow
-  /// (an empty one) does not count, unless 1000 empty ones come in a row.
-  std::uint64_t iterations = std::numeric_limits<std::uint64_t>::max();
-  /// Stop once the value reaches this (within 1e-9, so 1.0 is reachable in floating point);
-  /// values above 1 act as 1.
-  double target_value = std::numeric_limits<double>::infinity();
-  /// The problem's optimum, where it is known (for example an upper bound that a policy has
-  /// been shown to reach): the solve stops once the value reaches it (within 1e-9), with
-  /// `StopReason::optimal`. NaN (the default): not known. Only a value proven reachable
-  /// belongs here; a mere upper bound would never be reached, and costs nothing either.
-  double optimum = std::numeric_limits<double>::quiet_NaN();
-  std::size_t max_nodes = std::numeric_limits<std::size_t>::max();
-  std::size_t max_bytes = std::numeric_limits<std::size_t>::max();
-  std::stop_token stop = {};  ///< a stop request from another thread
-
-  /// Throws a ValidationError naming the field (`limits.seconds`, ...) if a limit is NaN or
-  /// out of range. `solve` calls it.
-  void validate() const {
-    detail::require(!std::isnan(seconds), "limits.seconds", seconds, "must not be NaN");
-    detail::require(!std::isnan(target_value), "limits.target_value", target_value,
-                    "must not be NaN");
-    detail::require(std::isnan(optimum) || (optimum >= 0 && optimum <= 1), "limits.optimum",
-                    optimum, "must be a probability in [0, 1] (or NaN: not known)");
-  }
-};
-
-enum class StopReason { target, optimal, iterations, time, nodes, memory, stop_request, exhausted };
-
-inline const char* to_string(StopReason r) {
-  switch (r) {
-    case StopReason::target:
-      return "target";
-    case StopReason::optimal:
-      return "optimal";
-    case StopReason::iterations:
-      return "iterations";
-    case StopReason::time:
-      return "time";
-    case StopReason::nodes:
-      return "nodes";
-    case StopReason::memory:
-      return "memory";
-    case StopReason::stop_request:
-      return "stop_request";
-    case StopReason::exhausted:
-      return "exhausted";
-  }
-  return "?";
-}
-
-/// The clock time at which `limits.seconds` after `start` runs out (never, when infinite).
-inline std::chrono::steady_clock::time_point deadline_of(
-    const Limits& limits, std::chrono::steady_clock::time_point start) {
-  if (!std::isfinite(limits.seconds)) return std::chrono::steady_clock::time_point::max();
-  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                     std::chrono::duration<double>(std::max(0.0, limits.seconds)));
-}
-
-/// The first limit reached before the next iteration of an anytime solve, if any, checked
-/// in the order target (the limit's, or 1), optimum, iterations, stop request, time, nodes,
-/// memory.
-inline std::optional<StopReason> limit_reached(const Limits& limits, std::uint64_t done,
-                                               double value, std::size_t nodes, std::size_t bytes,
-                                               std::chrono::steady_clock::time_point deadline) {
-  if (value >= std::min(limits.target_value, 1.0) - 1e-9) return StopReason::target;
-  if (value >= limits.optimum - 1e-9) return StopReason::optimal;  // false for NaN
-  if (done >= limits.iterations) return StopReason::iterations;
-  if (limits.stop.stop_requested()) return StopReason::stop_request;
-  if (std::chrono::steady_clock::now() >= deadline) return StopReason::time;
-  if (nodes >= limits.max_nodes) return StopReason::nodes;
-  if (bytes >= limits.max_bytes) return StopReason::memory;
-  return std::nullopt;
-}
-
-/// Reported once per iteration to the progress callback.
-struct Progress {
-  std::uint64_t iteration;
-  std::size_t nodes;
-  double value;
-  double seconds;
-};
-
-struct SolveResult {
-  double value;
-  StopReason reason;
-  double seconds;
-  Statistics statistics;
 };
 
 /// An expander whose indices can defer their merges (`RrtExpander::defer_merges`,
@@ -300,7 +220,21 @@ class BeliefTreePlanner {
         expander_(make_expander(problem_.dynamics, params_)),
         rng_(params.seed) {
     problem_.validate();
-    if (const unsigned threads = params_.resolved_threads(); threads >= 2) {
+    if (const unsigned trees = params_.resolved_trees(); trees >= 2) {
+      if constexpr (std::copy_constructible<Problem<D, M>>) {
+        forest_ = std::make_unique<Forest>(trees, params_.resolved_threads(), [&](unsigned i) {
+          SolverParams own = params_;
+          own.threads = 1;
+          own.trees = 1;
+          own.seed = forest_tree_seed(params_.seed, i);
+          return std::make_unique<BeliefTreePlanner>(problem_, own);
+        });
+      } else {
+        throw ValidationError("params.trees", detail::to_text(params_.trees),
+                              "several trees need a problem that can be copied (each tree "
+                              "holds its own); use 1");
+      }
+    } else if (const unsigned threads = params_.resolved_threads(); threads >= 2) {
       if constexpr (parallel_capable) {
         pool_ = std::make_unique<WorkerPool>(threads);
         if constexpr (MergingExpander<E>) expander_.defer_merges(true);
@@ -320,6 +254,10 @@ class BeliefTreePlanner {
   BeliefTreePlanner& operator=(const BeliefTreePlanner&) = delete;
   /// Forgets the tree and restarts from the root with the same seed.
   void reset() {
+    if (forest_) {
+      forest_->reset();
+      return;
+    }
     tree_.clear();
     ucb_.clear();
     problem_.model.clear_beliefs();
@@ -360,10 +298,16 @@ class BeliefTreePlanner {
 
   /// One iteration of Algorithm 1: select a subtree, explore it k times. Returns false when
   /// no node anywhere can grow: none can improve, or those that could are stuck (exhausted).
-  bool iterate() { return iterate_until(std::chrono::steady_clock::time_point::max()); }
+  /// With several trees, one iteration of each.
+  bool iterate() {
+    if (forest_) return forest_->iterate();
+    return iterate_until(std::chrono::steady_clock::time_point::max());
+  }
 
   /// Runs iterations until a limit is reached.
+  /// With several trees, the limits and the progress reports are those of `TreeForest::solve`.
   SolveResult solve(const Limits& limits = {}, const ProgressCallback& progress = {}) {
+    if (forest_) return forest_->solve(limits, progress);
     limits.validate();
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] {
@@ -399,15 +343,18 @@ class BeliefTreePlanner {
   }
 
   /// The exact success probability of the best policy found so far (`policy().value()`).
-  double value() const { return value_; }
+  double value() const { return forest_ ? forest_->value() : value_; }
 
   /// The best policy so far (greedy in the tree: argmax Q, or stop where stopping is best).
   PolicyType policy() const {
+    if (forest_) return forest_->chosen().policy();
     return extract_policy(tree_, problem_.model, problem_.start, params_.dt,
                           [this](NodeId n) { return tree_.node(n).best; });
   }
 
+  /// With several trees, their counts added up.
   Statistics statistics() const {
+    if (forest_) return forest_->statistics();
     Statistics s = stats_;
     s.nodes = tree_.num_nodes();
     s.actions = tree_.num_actions();
@@ -418,10 +365,23 @@ class BeliefTreePlanner {
 
   /// Where the time of the parallel batches went (all zero with one thread).
   const ParallelProfile& parallel_profile() const { return profile_; }
+  /// Where the time of several trees' solves went (all zero with one tree).
+  ForestProfile forest_profile() const { return forest_ ? forest_->profile() : ForestProfile{}; }
+  /// The trees this solver grows (`SolverParams::trees` resolved).
+  std::size_t num_trees() const { return forest_ ? forest_->size() : 1; }
+  /// Which of them holds the answer: `tree()`, `policy()` and `problem()` are that tree's.
+  std::size_t chosen_tree() const { return forest_ ? forest_->chosen_index() : 0; }
+  /// Tree i's planner (i < num_trees(); with one tree, this one). Throws std::out_of_range.
+  const BeliefTreePlanner& forest_tree(std::size_t i) const {
+    if (forest_) return forest_->tree(i);
+    if (i != 0) throw std::out_of_range("forest_tree: this solver grows one tree");
+    return *this;
+  }
 
   /// Bytes held by the tree, the beliefs, UCB-ST's action arrays and the expander's indices
   /// (what `max_bytes` caps).
   std::size_t memory_bytes() const {
+    if (forest_) return forest_->memory_bytes();
     std::size_t bytes = tree_.memory_bytes() + problem_.model.memory_bytes() + ucb_.memory_bytes();
     if constexpr (requires { expander_.memory_bytes(); }) bytes += expander_.memory_bytes();
     for (const auto& w : witnesses_) bytes += w.memory_bytes();
@@ -429,10 +389,11 @@ class BeliefTreePlanner {
            witnesses_.capacity() * sizeof(WitnessIndex);
   }
 
-  const Tree& tree() const { return tree_; }
+  const Tree& tree() const { return forest_ ? forest_->chosen().tree() : tree_; }
   /// The search's own value of the root (for SaBRS: won or not, not a probability).
-  Score tree_score() const { return tree_.node(0).value; }
-  const Problem<D, M>& problem() const { return problem_; }
+  Score tree_score() const { return tree().node(0).value; }
+  /// The problem, its beliefs those of `tree()` (with several trees, each has its own).
+  const Problem<D, M>& problem() const { return forest_ ? forest_->chosen().problem() : problem_; }
   const SolverParams& params() const { return params_; }
 
  private:
@@ -1040,7 +1001,9 @@ class BeliefTreePlanner {
   std::vector<std::uint32_t> witness_filled_;   ///< witness indices whose buffer filled
   std::vector<PreparedMerge> merges_;           ///< index merges to run with the next batch
   std::vector<std::uint32_t> witness_merging_;  ///< the witness indices among them
-  std::unique_ptr<WorkerPool> pool_;            ///< threads >= 2 only
+  std::unique_ptr<WorkerPool> pool_;            ///< one tree on threads >= 2 only
+  using Forest = TreeForest<BeliefTreePlanner>;
+  std::unique_ptr<Forest> forest_;  ///< trees >= 2 only: the trees that do the work
   ParallelProfile profile_;
 };
 

@@ -1,0 +1,327 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file
+/// `TreeForest`: planners of one problem, each with a seed of its own, grown side by side on
+/// threads; the solve's answer is the best one's policy (`SolverParams::trees`,
+/// docs/parallel.md). Standard library only.
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stop_token>
+#include <thread>
+#include <vector>
+
+#include "sabpi/random/rng.hpp"
+#include "sabpi/solver/belief_tree.hpp"
+#include "sabpi/solver/limits.hpp"
+
+namespace sabpi {
+
+/// The seed of tree `i` of a forest: tree 0 has the solve's own seed, so that its tree is the
+/// one a one-tree solve grows; the others draw theirs in order from a generator of the seed.
+inline std::uint64_t forest_tree_seed(std::uint64_t seed, unsigned i) {
+  if (i == 0) return seed;
+  Rng draws(seed ^ 0x666f72657374ULL);  // "forest": not the trees' own streams
+  std::uint64_t s = 0;
+  for (unsigned j = 0; j < i; ++j) s = draws();
+  return s;
+}
+
+/// Where a forest's thread time went: in its trees' iterations, or waiting (for the slowest
+/// trees at the end of a solve, and the caller's own bookkeeping).
+struct ForestProfile {
+  double wall_seconds = 0;  ///< of the forest's solves
+  double busy_seconds = 0;  ///< thread-seconds in the trees' iterations
+  unsigned threads = 0;
+
+  /// The share of the threads' time not spent growing a tree: 0 when every thread grew a tree
+  /// for the whole solve.
+  [[nodiscard]] double idle_share() const {
+    const double total = wall_seconds * threads;
+    return total > 0 ? std::max(0.0, 1.0 - busy_seconds / total) : 0;
+  }
+};
+
+/// \brief Independent planners of one problem solved together: `solve` grows every tree, one
+/// iteration at a time, on up to `threads` threads, and `chosen()` is the tree whose policy is
+/// the answer.
+///
+/// Reproducible whatever the threads: each tree grows as it would alone (it shares nothing),
+/// the limits that depend on the work done are split between the trees (`iterations` applies
+/// to each; `max_nodes` and `max_bytes` are divided evenly), and the chosen tree does not
+/// depend on which tree finished first. When trees reach the target value (or the optimum), the
+/// chosen tree is the one that reached it after the fewest iterations, the first on a tie; the
+/// others stop once they have done that many (a later one can still win only by reaching it as
+/// soon). Otherwise the chosen tree is the one of the highest value, the first on a tie.
+///
+/// `Planner` needs `solve(Limits)`, `iterate()`, `reset()`, `value()`, `statistics()` and
+/// `memory_bytes()`, and must be safe to use from another thread than the one that made it.
+template <class Planner>
+class TreeForest {
+ public:
+  using ProgressCallback = std::function<void(const Progress&)>;
+
+  /// `trees` >= 1 planners, tree i made by `make(i)`, grown on min(threads, trees) threads.
+  template <class Make>
+  TreeForest(unsigned trees, unsigned threads, Make&& make)
+      : threads_(std::max(1U, std::min(threads, trees))) {
+    trees_.reserve(trees);
+    for (unsigned i = 0; i < trees; ++i) trees_.push_back(make(i));
+    profile_.threads = threads_;
+  }
+
+  /// Grows every tree until the limits (above); `progress` is called on this thread after
+  /// each of its trees' iterations and whenever another thread's tree reports one, with the
+  /// iterations and nodes of all trees and the best value so far. Rethrows the exception of
+  /// the first tree (by index) whose solve threw, after the others stopped.
+  SolveResult solve(const Limits& limits, const ProgressCallback& progress = {}) {
+    limits.validate();
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    const std::size_t n = trees_.size();
+    Run run(n);
+    run.limits = limits;
+    run.deadline = deadline_of(limits, start);
+    // Each call grows a tree by one iteration; the limits that depend on the work are split.
+    run.one = limits;
+    run.one.iterations = 1;
+    run.one.stop = run.halt.get_token();
+    if (limits.max_nodes != std::numeric_limits<std::size_t>::max())
+      run.one.max_nodes = std::max<std::size_t>(1, limits.max_nodes / n);
+    if (limits.max_bytes != std::numeric_limits<std::size_t>::max())
+      run.one.max_bytes = std::max<std::size_t>(1, limits.max_bytes / n);
+    for (std::size_t i = 0; i < n; ++i) publish(run, i);
+    const std::stop_callback forward(limits.stop, [&run] { run.halt.request_stop(); });
+
+    const std::function<void()> report = [&] {
+      if (!progress) return;
+      Progress p{0, 0, 0, elapsed()};
+      for (const Lane& l : run.lanes) {
+        p.iteration += l.iterations.load(std::memory_order_relaxed);
+        p.nodes += l.nodes.load(std::memory_order_relaxed);
+        p.value = std::max(p.value, l.value.load(std::memory_order_relaxed));
+      }
+      progress(p);
+    };
+    {
+      std::vector<std::jthread> workers;
+      workers.reserve(threads_ - 1);
+      run.running.store(threads_ - 1);
+      for (unsigned t = 1; t < threads_; ++t)
+        workers.emplace_back([this, &run, t] {
+          grow_lanes(run, t, {});
+          run.running.fetch_sub(1);
+          run.version.fetch_add(1);
+          run.version.notify_all();
+        });
+      try {
+        grow_lanes(run, 0, report);
+        // This thread's trees are done: report the others' iterations until they are too.
+        for (std::uint64_t seen = run.version.load(); run.running.load() > 0;) {
+          run.version.wait(seen);
+          seen = run.version.load();
+          report();
+        }
+      } catch (...) {  // the progress callback threw: stop the trees, then rethrow
+        run.halt.request_stop();
+        throw;
+      }
+    }
+    profile_.wall_seconds += elapsed();
+    for (const Lane& l : run.lanes) profile_.busy_seconds += l.busy_seconds;
+    for (const Lane& l : run.lanes)
+      if (l.error) std::rethrow_exception(l.error);
+    const StopReason reason = choose(run);
+    return {value(), reason, elapsed(), statistics()};
+  }
+
+  /// One iteration of every tree, on the threads; false when no tree can grow any more.
+  bool iterate() {
+    std::vector<char> more(trees_.size(), 0);
+    std::vector<std::exception_ptr> errors(trees_.size());
+    const auto grow = [&](unsigned t) {
+      for (std::size_t i = t; i < trees_.size(); i += threads_) try {
+          more[i] = trees_[i]->iterate() ? 1 : 0;
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+    };
+    {
+      std::vector<std::jthread> workers;
+      for (unsigned t = 1; t < threads_; ++t) workers.emplace_back(grow, t);
+      grow(0);
+    }
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+    choose_best();
+    return std::find(more.begin(), more.end(), 1) != more.end();
+  }
+
+  /// Every tree restarted from its root with its seed.
+  void reset() {
+    for (auto& t : trees_) t->reset();
+    chosen_ = 0;
+    profile_ = {.threads = threads_};
+  }
+
+  /// The tree whose policy is the answer (rules above).
+  const Planner& chosen() const { return *trees_[chosen_]; }
+  std::size_t chosen_index() const { return chosen_; }
+  double value() const { return chosen().value(); }
+  std::size_t size() const { return trees_.size(); }
+  const Planner& tree(std::size_t i) const { return *trees_.at(i); }
+  unsigned threads() const { return threads_; }
+
+  /// The trees' counts added up (nodes, bytes, iterations, ...).
+  Statistics statistics() const {
+    Statistics s;
+    for (const auto& t : trees_) s += t->statistics();
+    return s;
+  }
+  std::size_t memory_bytes() const {
+    std::size_t bytes = 0;
+    for (const auto& t : trees_) bytes += t->memory_bytes();
+    return bytes;
+  }
+  const ForestProfile& profile() const { return profile_; }
+
+ private:
+  static constexpr std::uint64_t never = std::numeric_limits<std::uint64_t>::max();
+
+  /// One tree's part of a solve: written by the thread that grows it; the atomics are read by
+  /// the progress reports.
+  struct Lane {
+    std::uint64_t done = 0;         ///< iterations done in this solve
+    std::uint64_t reached = never;  ///< `done` when its value reached the target or optimum
+    bool finished = false;
+    StopReason reason = StopReason::iterations;
+    std::exception_ptr error;
+    double busy_seconds = 0;
+    std::atomic<double> value{0};
+    std::atomic<std::size_t> nodes{0};
+    std::atomic<std::uint64_t> iterations{0};
+  };
+  struct Run {
+    explicit Run(std::size_t n) : lanes(n), running(0) {}
+    std::vector<Lane> lanes;
+    Limits limits;
+    Limits one;  ///< one tree's limits for one call
+    std::chrono::steady_clock::time_point deadline;
+    std::stop_source halt;  ///< a stop request, or a tree's error: every tree stops
+    /// Trees that reached the target stop the others once those have done this many
+    /// iterations: a tree still short of it may yet reach it as soon.
+    std::atomic<std::uint64_t> stop_at{never};
+    std::atomic<unsigned> running;
+    std::atomic<std::uint64_t> version{0};  ///< bumped for every report from another thread
+  };
+
+  void publish(Run& run, std::size_t i) {
+    Lane& l = run.lanes[i];
+    const Statistics s = trees_[i]->statistics();
+    l.value.store(trees_[i]->value(), std::memory_order_relaxed);
+    l.nodes.store(s.nodes, std::memory_order_relaxed);
+    l.iterations.store(s.iterations, std::memory_order_relaxed);
+  }
+
+  /// Thread t's trees (t, t + threads, ...), one iteration each in turn, until all are done.
+  /// The caller's thread (t = 0) reports progress itself; the others wake it.
+  void grow_lanes(Run& run, unsigned t, const std::function<void()>& report) {
+    for (bool any = true; any;) {
+      any = false;
+      for (std::size_t i = t; i < trees_.size(); i += threads_) {
+        if (!grow_once(run, i)) continue;
+        any = true;
+        if (t == 0) {
+          report();
+        } else {
+          run.version.fetch_add(1);
+          run.version.notify_all();
+        }
+      }
+    }
+  }
+
+  /// One iteration of tree i, unless its part of the solve is over; false when it is.
+  bool grow_once(Run& run, std::size_t i) {
+    Lane& l = run.lanes[i];
+    if (l.finished) return false;
+    const auto finish = [&](StopReason r) {
+      l.finished = true;
+      l.reason = r;
+      return false;
+    };
+    if (const auto r = value_reached(run.limits, trees_[i]->value())) {
+      l.reached = l.done;
+      for (std::uint64_t s = run.stop_at.load();
+           l.done < s && !run.stop_at.compare_exchange_weak(s, l.done);) {
+      }
+      return finish(*r);
+    }
+    if (l.done >= run.limits.iterations || l.done >= run.stop_at.load())
+      return finish(StopReason::iterations);
+    Limits one = run.one;
+    const auto now = std::chrono::steady_clock::now();
+    if (run.deadline != std::chrono::steady_clock::time_point::max())
+      one.seconds = std::max(0.0, std::chrono::duration<double>(run.deadline - now).count());
+    SolveResult r{};
+    try {
+      r = trees_[i]->solve(one);
+    } catch (...) {
+      l.error = std::current_exception();
+      run.halt.request_stop();
+      return finish(StopReason::stop_request);
+    }
+    l.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
+    publish(run, i);
+    if (r.reason == StopReason::iterations) {
+      ++l.done;
+      return true;
+    }
+    if (r.reason == StopReason::target || r.reason == StopReason::optimal)
+      return true;  // next call records it
+    return finish(r.reason);
+  }
+
+  /// Picks the chosen tree and the solve's stop reason (rules in the class comment).
+  StopReason choose(const Run& run) {
+    std::uint64_t first = never;
+    for (std::size_t i = 0; i < run.lanes.size(); ++i)
+      if (run.lanes[i].reached < first) {
+        first = run.lanes[i].reached;
+        chosen_ = i;
+      }
+    if (first != never) return run.lanes[chosen_].reason;
+    choose_best();
+    bool all_exhausted = true;
+    for (const Lane& l : run.lanes)
+      all_exhausted = all_exhausted && l.reason == StopReason::exhausted;
+    if (all_exhausted) return StopReason::exhausted;
+    for (const StopReason r :
+         {StopReason::stop_request, StopReason::time, StopReason::nodes, StopReason::memory})
+      for (const Lane& l : run.lanes)
+        if (l.reason == r) return r;
+    return StopReason::iterations;
+  }
+
+  /// The tree of the highest value, the first on a tie.
+  void choose_best() {
+    chosen_ = 0;
+    for (std::size_t i = 1; i < trees_.size(); ++i)
+      if (trees_[i]->value() > trees_[chosen_]->value()) chosen_ = i;
+  }
+
+  std::vector<std::unique_ptr<Planner>> trees_;
+  unsigned threads_;
+  std::size_t chosen_ = 0;
+  ForestProfile profile_;
+};
+
+}  // namespace sabpi
