@@ -16,11 +16,12 @@
 // bound). The runs alternate thread counts seed by seed, so that a change of machine load hits
 // all counts alike.
 //
-// `--trees` is SolverParams::trees: 0 (the default) grows one independent tree per thread
-// (a forest, docs/parallel.md), 1 one tree shared by all threads. A forest has no serial part
-// but the wait for its slowest tree at the end of a solve (none with a time limit); its
-// `serial_work` is the share of the threads' time in no tree's iteration
-// (`ForestProfile::idle_share`: that wait, the progress reports, starting the threads).
+// `--trees` is SolverParams::trees: 0 (the default) grows one tree per thread (a forest,
+// docs/parallel.md), 1 one tree shared by all threads. A forest has no serial part but its
+// sharing rounds (a tree waits for one more than `share_every` iterations behind) and the wait
+// for its slowest tree at the end of a solve that stops at a target; its `serial_work` is the
+// share of the threads' time in no tree's iteration (`ForestProfile::idle_share`: those
+// waits, the grafts, the progress reports, starting the threads).
 //
 // For one shared tree the serial fraction is measured, not assumed: the solver times the
 // parallel part of its batches (picking and propagating on all threads), the serial part (joining
@@ -33,6 +34,7 @@
 // Usage: bench_parallel [--problems door-key,fork,rock-sample,fire-detection] [--seeds 3]
 //                       [--seconds 5] [--threads 1,2,...]   (default: 1, 2, 4, ... up to cores)
 //                       [--trees 0]   (0: one tree per thread; 1: one shared tree)
+//                       [--share-every R]   (SolverParams::share_every; default its default)
 // Prints one JSON object per (problem, thread count), one per line, then a Markdown table.
 
 #include <algorithm>
@@ -71,9 +73,12 @@ struct Run {
   std::vector<Rise> trace;  ///< at every rise of the value
 };
 
+std::optional<std::uint64_t> share_every;  ///< --share-every, if given
+
 template <class P>
 Run run(P problem, unsigned threads, unsigned trees, std::uint64_t seed, double seconds) {
   sabpi::SolverParams params;
+  if (share_every) params.share_every = *share_every;
   params.threads = threads;
   params.trees = trees;
   params.seed = seed;
@@ -147,6 +152,7 @@ int main(int argc, char** argv) try {
   const auto seeds = static_cast<std::uint64_t>(args.num("seeds", 3));
   const double seconds = args.num("seconds", 5);
   const auto trees = static_cast<unsigned>(args.num("trees", 0));
+  if (args.has("share-every")) share_every = static_cast<std::uint64_t>(args.num("share-every", 0));
   std::vector<unsigned> thread_counts;
   if (args.has("threads")) {
     for (double t : args.list("threads", {})) thread_counts.push_back(static_cast<unsigned>(t));
@@ -188,6 +194,7 @@ int main(int argc, char** argv) try {
       j["problem"] = name;
       j["threads"] = t;
       j["trees"] = trees != 0 ? trees : t;
+      j["share_every"] = share_every ? *share_every : sabpi::SolverParams{}.share_every;
       j["seeds"] = seeds;
       j["seconds"] = seconds;
       j["steps_per_second"] = rate[t];

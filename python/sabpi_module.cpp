@@ -222,7 +222,8 @@ sabpi::SolverParams solver_params(const AnyProblem& problem, const std::string& 
                                   std::optional<double> c, std::optional<double> t_prop,
                                   std::optional<double> dt, std::optional<double> nn_approximation,
                                   std::optional<double> replay, std::optional<unsigned> threads,
-                                  std::optional<unsigned> trees) {
+                                  std::optional<unsigned> trees,
+                                  std::optional<std::uint64_t> share_every) {
   const auto not_for = [&](bool given, const char* name, const char* why) {
     if (given)
       throw sabpi::cli::UsageError(std::string(name) + " does not apply: algorithm '" + algorithm +
@@ -235,6 +236,7 @@ sabpi::SolverParams solver_params(const AnyProblem& problem, const std::string& 
     not_for(nn_approximation.has_value(), "nn_approximation", why);
     not_for(threads.has_value(), "threads", "runs on one thread");
     not_for(trees.has_value(), "trees", "grows one tree");
+    not_for(share_every.has_value(), "share_every", "grows one tree");
   }
   if (algorithm == "rrt") not_for(c.has_value(), "c", "grows the whole tree, no bandit");
   sabpi::SolverParams p = problem.solver_params({});
@@ -247,6 +249,7 @@ sabpi::SolverParams solver_params(const AnyProblem& problem, const std::string& 
   if (replay) p.replay = *replay;
   if (threads) p.threads = *threads;
   if (trees) p.trees = *trees;
+  if (share_every) p.share_every = *share_every;
   return p;
 }
 
@@ -510,21 +513,22 @@ PYBIND11_MODULE(sabpi, m) {
                        std::optional<double> c, std::optional<double> t_prop,
                        std::optional<double> dt, std::optional<double> nn_approximation,
                        std::optional<double> replay, std::optional<unsigned> threads,
-                       std::optional<unsigned> trees) {
+                       std::optional<unsigned> trees, std::optional<std::uint64_t> share_every) {
              if (!problem) throw sabpi::cli::UsageError("problem: None is not a problem");
              auto params = solver_params(*problem, algorithm, seed, k, c, t_prop, dt,
-                                         nn_approximation, replay, threads, trees);
+                                         nn_approximation, replay, threads, trees, share_every);
              return std::make_unique<PySolver>(std::move(problem), algorithm, params);
            }),
            "problem"_a, "algorithm"_a = "sabpi", "seed"_a = py::none(), "k"_a = py::none(),
            "c"_a = py::none(), "t_prop"_a = py::none(), "dt"_a = py::none(),
            "nn_approximation"_a = py::none(), "replay"_a = py::none(), "threads"_a = py::none(),
-           "trees"_a = py::none(),
+           "trees"_a = py::none(), "share_every"_a = py::none(),
            "algorithm: 'sabpi' (the default), 'rrt', 'sabrs' or 'mcts'. The parameters default\n"
            "to the problem file's `solver` section, else to seed 1, k 1000, c 0.05, t_prop 1,\n"
            "dt 0.05, nn_approximation 1, replay 0.25, threads 1, trees 0, as in `sabpi plan`\n"
-           "(threads: 0 one per core; trees: independent trees grown side by side, the best\n"
-           "one's policy the answer, 0 one per thread; 1 with threads >= 2: one shared tree).")
+           "(threads: 0 one per core; trees: trees grown side by side, the best one's policy\n"
+           "the answer, 0 one per thread, 1 with threads >= 2: one shared tree; share_every\n"
+           "20: every 20 iterations a tree grafts the others' best policy, 0 never).")
       .def("solve", &PySolver::solve, "seconds"_a = py::none(), "iterations"_a = py::none(),
            "target"_a = py::none(), "max_nodes"_a = py::none(), "max_memory"_a = py::none(),
            "stop_at_optimum"_a = true, "progress"_a = py::none(),
@@ -548,7 +552,8 @@ PYBIND11_MODULE(sabpi, m) {
             const auto& p = s.params();
             return py::dict("seed"_a = p.seed, "k"_a = p.k, "c"_a = p.c, "t_prop"_a = p.t_prop,
                             "dt"_a = p.dt, "nn_approximation"_a = p.nn_approximation,
-                            "replay"_a = p.replay, "threads"_a = p.threads, "trees"_a = p.trees);
+                            "replay"_a = p.replay, "threads"_a = p.threads, "trees"_a = p.trees,
+                            "share_every"_a = p.share_every);
           })
       .def("__repr__", [](const PySolver& s) {
         return "<sabpi.Solver " + s.algorithm() + " on '" + s.problem()->name() + "', value " +

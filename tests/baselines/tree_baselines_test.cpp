@@ -120,5 +120,17 @@ TEST_SUITE("baselines") {
     CHECK_THROWS_WITH_AS(
         (sabpi::MctsPw<P::DynamicsType, P::ModelType>(sabpi::fork(), {}, {.alpha_a = 2.0})),
         doctest::Contains("mcts.alpha_a"), sabpi::ValidationError);
+    // One tree on one thread: more is refused, not ignored.
+    using Mcts = sabpi::MctsPw<P::DynamicsType, P::ModelType>;
+    sabpi::SolverParams params;
+    params.threads = 2;
+    CHECK_THROWS_WITH_AS(Mcts(sabpi::fork(), params), doctest::Contains("params.threads"),
+                         sabpi::ValidationError);
+    params.threads = 1;
+    params.trees = 2;
+    CHECK_THROWS_WITH_AS(Mcts(sabpi::fork(), params), doctest::Contains("params.trees"),
+                         sabpi::ValidationError);
+    params.trees = 1;
+    CHECK_NOTHROW(Mcts(sabpi::fork(), params));
   }
 }

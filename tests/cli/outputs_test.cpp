@@ -73,6 +73,10 @@ TEST_SUITE("cli") {
     const Run trees = run("plan --env fork --algorithm mcts --trees 2 --iterations 1 -q 2>&1");
     CHECK(trees.status == 2);
     CHECK(trees.out.find("--trees does not apply: --algorithm mcts") != std::string::npos);
+    const Run share =
+        run("plan --env fork --algorithm mcts --share-every 5 --iterations 1 -q 2>&1");
+    CHECK(share.status == 2);
+    CHECK(share.out.find("--share-every does not apply: --algorithm mcts") != std::string::npos);
   }
 
   TEST_CASE("plan --threads and --trees: the same solve for any thread count, both sound") {
@@ -100,6 +104,8 @@ TEST_SUITE("cli") {
     // Several trees (by default one per thread): the tree count decides, not the threads.
     const std::string forest = json("--threads 3");
     CHECK(field(forest, "trees") == "\"trees\":3");
+    CHECK(field(forest, "share_every") == "\"share_every\":20");
+    CHECK(field(json("--threads 3 --share-every 1"), "share_every") == "\"share_every\":1");
     same(forest, json("--threads 1 --trees 3"));
     same(forest, json("--threads 2 --trees 3"));
     CHECK(field(json("--threads 1"), "threads") == "\"threads\":1");
@@ -107,6 +113,9 @@ TEST_SUITE("cli") {
     // The text report names the thread and tree counts when they are not 1.
     const Run text = run("plan --env fork --iterations 2 --threads 2 -q");
     CHECK(text.out.find(", threads 2, trees 2)") != std::string::npos);
+    // and says that the iterations and nodes are all the trees'
+    CHECK(text.out.find(" over 2 trees\nnodes        ") != std::string::npos);
+    CHECK(text.out.find(" over 2 trees (policy: ") != std::string::npos);
     const Run evaluated = run("plan --env fork --iterations 20 --threads 2 --evaluate 2000 -q");
     CHECK(evaluated.status == 0);  // status 1 if Monte Carlo left the policy
     const Run shared =

@@ -78,10 +78,11 @@ Outcome outcome_of(const Planner& planner) {
 
 template <template <class...> class Planner, class P>
 Outcome solve(P problem, unsigned threads, std::uint64_t seed, std::uint64_t iterations,
-              unsigned trees = 1) {
+              unsigned trees = 1, std::uint64_t share_every = 0) {
   sabpi::SolverParams params;
   params.threads = threads;
   params.trees = trees;
+  params.share_every = share_every;
   params.seed = seed;
   Planner<typename P::DynamicsType, typename P::ModelType> planner(std::move(problem), params);
   sabpi::Limits limits;
@@ -365,18 +366,21 @@ TEST_SUITE("parallel") {
                          sabpi::ValidationError);
   }
 
-  TEST_CASE("several trees: tree 0 is the one-tree solve, and the threads change nothing") {
+  TEST_CASE(
+      "several trees that share nothing: tree 0 is the one-tree solve; threads change nothing") {
     const std::uint64_t iterations = slow_build ? 2 : 5;
     const auto make = [] { return sabpi::rock_sample(); };
-    const Outcome forest = solve<SaBPI>(make(), 1, 7, iterations, 3);
-    CHECK(solve<SaBPI>(make(), 2, 7, iterations, 3) == forest);
-    CHECK(solve<SaBPI>(make(), 3, 7, iterations, 3) == forest);
-    CHECK(solve<SaBPI>(make(), 3, 7, iterations, 3) == forest);
+    // Four trees on 1, 2 and 4 threads, each twice.
+    const Outcome forest = solve<SaBPI>(make(), 1, 7, iterations, 4);
+    CHECK(forest.nodes > 1);
+    for (const unsigned threads : {1U, 2U, 2U, 4U, 4U})
+      CHECK(solve<SaBPI>(make(), threads, 7, iterations, 4) == forest);
 
     sabpi::SolverParams params;
     params.seed = 7;
     params.threads = 2;
     params.trees = 3;
+    params.share_every = 0;  // sharing would graft into tree 0 too
     SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> three(make(),
                                                                                        params);
     params.threads = 1;
@@ -464,5 +468,56 @@ TEST_SUITE("parallel") {
     more.iterations = 1;
     CHECK(solver.solve(more).reason == sabpi::StopReason::iterations);
     CHECK(solver.statistics().iterations == before + 2);
+  }
+
+  TEST_CASE("a grafted policy is reproduced exactly: the value reaches at least the policy's") {
+    using Rock = SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>>;
+    sabpi::Limits limits;
+    limits.iterations = slow_build ? 3 : 12;
+    sabpi::SolverParams params;
+    params.seed = 3;
+    Rock giver(sabpi::rock_sample(), params);
+    giver.solve(limits);
+    REQUIRE(giver.value() > 0);
+    params.seed = 4;
+    Rock taker(sabpi::rock_sample(), params);
+    const double before = taker.value();
+    const auto policy = giver.policy();
+    std::size_t acting = 0;
+    for (const auto& node : policy.nodes()) acting += node.acts ? 1 : 0;
+    REQUIRE(acting > 0);
+    CHECK(taker.graft(policy) == acting);  // every action reproduced, every outcome matched
+    CHECK(taker.value() >= policy.value() - 1e-12);
+    CHECK(taker.value() >= before);
+    check_sound(taker, 14);
+    // It goes on growing from there; a policy of nothing adds nothing.
+    taker.solve(limits);
+    CHECK(taker.value() >= policy.value() - 1e-12);
+    CHECK(taker.graft(Rock::PolicyType{}) == 0);
+  }
+
+  TEST_CASE("trees that share their best policies stay reproducible whatever the threads") {
+    const std::uint64_t iterations = slow_build ? 4 : 8;
+    const auto make = [] { return sabpi::rock_sample(); };
+    const Outcome first = solve<SaBPI>(make(), 1, 5, iterations, 3, 2);
+    for (const unsigned threads : {2U, 3U, 3U})
+      CHECK(solve<SaBPI>(make(), threads, 5, iterations, 3, 2) == first);
+    if (slow_build) return;
+    const auto door = [](unsigned threads) {
+      sabpi::SolverParams params;
+      params.threads = threads;
+      params.trees = 3;
+      params.share_every = 5;
+      params.seed = 2;
+      SaBPI<sabpi::DoorKeyDynamics, sabpi::DoorKeyModel<sabpi::ExplicitDfa>> solver(
+          sabpi::door_key(), params);
+      sabpi::Limits limits;
+      limits.iterations = 600;
+      CHECK(solver.solve(limits).reason == sabpi::StopReason::target);
+      return std::pair{solver.chosen_tree(), outcome_of(solver.forest_tree(solver.chosen_tree()))};
+    };
+    const auto one = door(1);
+    CHECK(door(3) == one);
+    CHECK(door(2) == one);
   }
 }

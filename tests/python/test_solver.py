@@ -109,6 +109,7 @@ def test_progress_is_reported_once_per_iteration_and_its_exception_stops_the_sol
     ({"threads": 5000}, r"params.threads = 5000: must be at most 1024"),
     ({"algorithm": "mcts", "trees": 2}, r"trees does not apply: algorithm 'mcts'"),
     ({"trees": 5000}, r"params.trees = 5000: must be at most 1024"),
+    ({"algorithm": "mcts", "share_every": 5}, r"share_every does not apply: algorithm 'mcts'"),
 ])
 def test_bad_parameters_are_value_errors_naming_the_field(kwargs, message):
     with pytest.raises(ValueError, match=message):

@@ -207,6 +207,7 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     j["nn_approximation"] = opt.params.nn_approximation;
     j["threads"] = opt.params.resolved_threads();
     j["trees"] = opt.algorithm == "mcts" ? 1U : opt.params.resolved_trees();
+    j["share_every"] = opt.params.share_every;
     if (opt.algorithm == "mcts") {
       const sabpi::MctsParams& m = opt.mcts;
       j["mcts"] = {{"k_a", m.k_a},
@@ -245,6 +246,9 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     std::cout << j.dump() << '\n';
   } else {
     const auto& p = opt.params;
+    const unsigned trees = opt.algorithm == "mcts" ? 1U : p.resolved_trees();
+    const std::string trees_note =
+        trees > 1 ? " over " + std::to_string(trees) + " trees" : std::string();
     std::cout << "env          " << opt.env << '\n'
               << "algorithm    " << opt.algorithm << " (seed " << opt.seed << ", k " << p.k
               << ", c " << number(p.c) << ", t_prop " << number(p.t_prop) << ", dt " << number(p.dt)
@@ -268,9 +272,9 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
               << " (exact success probability of the policy under the model)\n"
               << "upper bound  " << number(upper_bound, 9)
               << " (oracle: a point robot through the same regions, docs/oracle.md)\n"
-              << "iterations   " << stats.iterations << '\n'
-              << "nodes        " << stats.nodes << " (policy: " << policy.size() << " nodes, "
-              << policy.num_branch_points() << " branch points)\n"
+              << "iterations   " << stats.iterations << trees_note << '\n'
+              << "nodes        " << stats.nodes << trees_note << " (policy: " << policy.size()
+              << " nodes, " << policy.num_branch_points() << " branch points)\n"
               << "seconds      " << number(result.seconds, 4) << '\n'
               << "stop reason  " << sabpi::to_string(result.reason) << '\n';
     if (mc) {
@@ -387,6 +391,10 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
                   "one tree shared by the threads (docs/parallel.md)")
       ->check(CLI::Range(0U, sabpi::SolverParams::max_threads))
       ->default_str(std::to_string(defaults.trees));
+  cmd->add_option("--share-every", opt->params.share_every,
+                  "with several trees: every this many of its iterations a tree grafts the best "
+                  "policy the others had the time before, if better than its own (0: never)")
+      ->default_str(std::to_string(defaults.share_every));
   // MCTS-PW's knobs (docs/baselines.md), named after MctsParams' fields.
   const sabpi::MctsParams mcts_defaults;
   cmd->add_option("--mcts-k-a", opt->mcts.k_a,
@@ -482,6 +490,7 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
       not_for("--nn-approximation", why);
       not_for("--threads", "--algorithm mcts runs on one thread");
       not_for("--trees", "--algorithm mcts grows one tree");
+      not_for("--share-every", "--algorithm mcts grows one tree");
     }
     if (opt->algorithm == "rrt") not_for("--c", "--algorithm rrt grows the whole tree, no bandit");
     if (opt->algorithm != "mcts")

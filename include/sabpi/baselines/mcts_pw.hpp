@@ -85,6 +85,13 @@ class MctsPw {
         sampler_(problem_.dynamics, problem_.sample_lower, problem_.sample_upper),
         rng_(params.seed) {
     problem_.validate();
+    // One tree on one thread: a thread or tree count it would ignore is an error, not a default.
+    if (params_.resolved_threads() != 1)
+      throw ValidationError("params.threads", detail::to_text(params_.threads),
+                            "MCTS-PW runs on one thread; use 1");
+    if (params_.trees > 1)
+      throw ValidationError("params.trees", detail::to_text(params_.trees),
+                            "MCTS-PW grows one tree; use 1 (or 0)");
     reset();
   }
 

@@ -58,16 +58,20 @@ struct SolverParams {
   unsigned threads = 1;
   /// Independent trees (0: one per thread). From 2 on, the solve grows that many trees of the
   /// problem side by side, each with a seed of its own, on up to `threads` threads, and
-  /// returns the best one's policy (`TreeForest`): tree 0 has `seed` and grows the one-tree
-  /// solve's tree, so the value is never below the one-tree solve's after the same
-  /// iterations, and the result depends on the seed and the number of trees, not on the
-  /// threads. Each tree holds its own memory (`Limits::max_nodes` and `max_bytes` are split
-  /// between them). 1 with threads >= 2 grows one shared tree instead: each iteration's
-  /// Explore steps run in batches of `parallel_batch`, every step of a batch picking its node
-  /// and propagating on the tree as the batch found it, in parallel, then joining the tree in
-  /// a fixed order (the same tree for any thread count from 2 on, another than one thread's).
-  /// docs/parallel.md.
+  /// returns the best one's policy (`TreeForest`), the trees sharing their best policies
+  /// (`share_every`); tree 0 has `seed` (without sharing it grows the one-tree solve's tree);
+  /// the result depends on the seed and the number of trees, not on the threads. Each tree holds
+  /// its own memory (`Limits::max_nodes` and `max_bytes` are split between them). 1 with threads >=
+  /// 2 grows one shared tree instead: each iteration's Explore steps run in batches of
+  /// `parallel_batch`, every step of a batch picking its node and propagating on the tree as the
+  /// batch found it, in parallel, then joining the tree in a fixed order (the same tree for any
+  /// thread count from 2 on, another than one thread's). docs/parallel.md.
   unsigned trees = 0;
+  /// With several trees: every tree, at each multiple of this many of its iterations, grafts
+  /// the best policy the other trees had at the multiple before, if it is better than its own
+  /// was then (`BeliefTreePlanner::graft`), and goes on from there. 0: the trees share
+  /// nothing (tree 0 is then the one-tree solve, above). docs/parallel.md.
+  std::uint64_t share_every = 20;
 
   /// The threads `threads` asks for (0 resolved to the number of cores, at least 1).
   [[nodiscard]] unsigned resolved_threads() const {
@@ -222,13 +226,14 @@ class BeliefTreePlanner {
     problem_.validate();
     if (const unsigned trees = params_.resolved_trees(); trees >= 2) {
       if constexpr (std::copy_constructible<Problem<D, M>>) {
-        forest_ = std::make_unique<Forest>(trees, params_.resolved_threads(), [&](unsigned i) {
-          SolverParams own = params_;
-          own.threads = 1;
-          own.trees = 1;
-          own.seed = forest_tree_seed(params_.seed, i);
-          return std::make_unique<BeliefTreePlanner>(problem_, own);
-        });
+        forest_ = std::make_unique<Forest>(
+            trees, params_.resolved_threads(), params_.share_every, [&](unsigned i) {
+              SolverParams own = params_;
+              own.threads = 1;
+              own.trees = 1;
+              own.seed = forest_tree_seed(params_.seed, i);
+              return std::make_unique<BeliefTreePlanner>(problem_, own);
+            });
       } else {
         throw ValidationError("params.trees", detail::to_text(params_.trees),
                               "several trees need a problem that can be copied (each tree "
@@ -340,6 +345,40 @@ class BeliefTreePlanner {
     node_cap_ = std::numeric_limits<std::size_t>::max();
     deadline_ = std::chrono::steady_clock::time_point::max();
     return {value(), reason, elapsed(), statistics()};
+  }
+
+  /// Replays `policy` into the tree from the root: each of its actions is applied (held for
+  /// its steps) from the node its parent action reached, the outcomes matched by their
+  /// observation codes, the values backed up exactly as for any action. A policy of this
+  /// problem (from another tree of it, or a file) is reproduced exactly, so the value becomes
+  /// at least the policy's; of another problem, whatever its controls reach here is added,
+  /// with its own exact value. Returns the actions added. With several trees, each grafts it.
+  std::size_t graft(const PolicyType& policy) {
+    if (forest_) return forest_->graft(policy);
+    std::size_t added = 0;
+    std::vector<std::pair<NodeId, std::uint32_t>> stack;  // (tree node, policy node)
+    if (policy.size() > 0) stack.emplace_back(0, 0);
+    while (!stack.empty() && tree_.num_nodes() < node_cap_) {
+      const auto [n, i] = stack.back();
+      stack.pop_back();
+      const auto& step = policy.node(i);
+      if (!step.acts || step.steps == 0 || !expandable(n)) continue;
+      const ActionId a = extend(n, step.u, step.steps, false);
+      if (a == no_id) continue;
+      ++added;
+      const auto [c0, c1] = tree_.children(a);
+      for (std::uint32_t q = step.first_child; q < step.first_child + step.num_children; ++q) {
+        const auto& child = policy.node(q);
+        const std::uint32_t label = child.observed ? (child.outcome | observed_bit) : 0;
+        for (NodeId c = c0; c < c1; ++c)
+          if (tree_.label(c) == label) {
+            stack.emplace_back(c, q);
+            break;
+          }
+      }
+    }
+    refresh_value();
+    return added;
   }
 
   /// The exact success probability of the best policy found so far (`policy().value()`).

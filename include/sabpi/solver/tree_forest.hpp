@@ -8,11 +8,15 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <exception>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <stop_token>
 #include <thread>
 #include <vector>
@@ -33,8 +37,8 @@ inline std::uint64_t forest_tree_seed(std::uint64_t seed, unsigned i) {
   return s;
 }
 
-/// Where a forest's thread time went: in its trees' iterations, or waiting (for the slowest
-/// trees at the end of a solve, and the caller's own bookkeeping).
+/// Where a forest's thread time went: in its trees' iterations, or not (waiting for slower
+/// trees at a sharing round or at the end of a solve, grafting, the caller's bookkeeping).
 struct ForestProfile {
   double wall_seconds = 0;  ///< of the forest's solves
   double busy_seconds = 0;  ///< thread-seconds in the trees' iterations
@@ -48,31 +52,42 @@ struct ForestProfile {
   }
 };
 
-/// \brief Independent planners of one problem solved together: `solve` grows every tree, one
-/// iteration at a time, on up to `threads` threads, and `chosen()` is the tree whose policy is
-/// the answer.
+/// \brief Planners of one problem solved together: `solve` grows every tree, one iteration at
+/// a time, on up to `threads` threads, and `chosen()` is the tree whose policy is the answer.
 ///
-/// Reproducible whatever the threads: each tree grows as it would alone (it shares nothing),
-/// the limits that depend on the work done are split between the trees (`iterations` applies
-/// to each; `max_nodes` and `max_bytes` are divided evenly), and the chosen tree does not
-/// depend on which tree finished first. When trees reach the target value (or the optimum), the
-/// chosen tree is the one that reached it after the fewest iterations, the first on a tie; the
-/// others stop once they have done that many (a later one can still win only by reaching it as
-/// soon). Otherwise the chosen tree is the one of the highest value, the first on a tie.
+/// Reproducible whatever the threads: each tree grows as it would alone but for what it grafts
+/// at the sharing rounds, which depends on iteration counts only; the limits that depend on the
+/// work done are split between the trees (`iterations` applies to each; `max_nodes` and `max_bytes`
+/// are divided evenly), and the chosen tree does not depend on which tree finished first. When
+/// trees reach the target value (or the optimum), the chosen tree is the one that reached it after
+/// the fewest iterations, the first on a tie; the others stop once they have done that many (a
+/// later one can still win only by reaching it as soon). Otherwise the chosen tree is the one of
+/// the highest value, the first on a tie.
 ///
-/// `Planner` needs `solve(Limits)`, `iterate()`, `reset()`, `value()`, `statistics()` and
-/// `memory_bytes()`, and must be safe to use from another thread than the one that made it.
+/// Sharing (`share_every` R > 0): a tree, at every multiple m R of its iterations (counted over
+/// all solves; `iterate()` does not share), publishes its value and policy and grafts the best
+/// of the other trees' round m - 1 if it beats its own; see `share`.
+///
+/// `Planner` needs `solve(Limits)`, `iterate()`, `reset()`, `value()`, `statistics()`,
+/// `memory_bytes()`, `policy()` and `graft(policy)`, and must be safe to use from another
+/// thread than the one that made it.
 template <class Planner>
 class TreeForest {
  public:
   using ProgressCallback = std::function<void(const Progress&)>;
+  using PolicyType = typename Planner::PolicyType;
 
   /// `trees` >= 1 planners, tree i made by `make(i)`, grown on min(threads, trees) threads.
+  /// `share_every` > 0: every tree, at each multiple m R of its iterations, grafts the best
+  /// policy the other trees had at (m - 1) R, if it is better than its own was then (0: the
+  /// trees share nothing).
   template <class Make>
-  TreeForest(unsigned trees, unsigned threads, Make&& make)
-      : threads_(std::max(1U, std::min(threads, trees))) {
+  TreeForest(unsigned trees, unsigned threads, std::uint64_t share_every, Make&& make)
+      : threads_(std::max(1U, std::min(threads, trees))), share_every_(share_every) {
     trees_.reserve(trees);
     for (unsigned i = 0; i < trees; ++i) trees_.push_back(make(i));
+    grown_.assign(trees, 0);
+    rounds_.resize(trees);
     profile_.threads = threads_;
   }
 
@@ -99,6 +114,7 @@ class TreeForest {
     if (limits.max_bytes != std::numeric_limits<std::size_t>::max())
       run.one.max_bytes = std::max<std::size_t>(1, limits.max_bytes / n);
     for (std::size_t i = 0; i < n; ++i) publish(run, i);
+    for (Rounds& r : rounds_) r.last.reset();  // every tree grows again in this solve
     const std::stop_callback forward(limits.stop, [&run] { run.halt.request_stop(); });
 
     const std::function<void()> report = [&] {
@@ -115,14 +131,14 @@ class TreeForest {
       std::vector<std::jthread> workers;
       workers.reserve(threads_ - 1);
       run.running.store(threads_ - 1);
-      for (unsigned t = 1; t < threads_; ++t)
-        workers.emplace_back([this, &run, t] {
-          grow_lanes(run, t, {});
-          run.running.fetch_sub(1);
-          run.version.fetch_add(1);
-          run.version.notify_all();
-        });
       try {
+        for (unsigned t = 1; t < threads_; ++t)
+          workers.emplace_back([this, &run, t] {
+            grow_lanes(run, t, {});
+            run.running.fetch_sub(1);
+            run.version.fetch_add(1);
+            run.version.notify_all();
+          });
         grow_lanes(run, 0, report);
         // This thread's trees are done: report the others' iterations until they are too.
         for (std::uint64_t seen = run.version.load(); run.running.load() > 0;) {
@@ -130,8 +146,8 @@ class TreeForest {
           seen = run.version.load();
           report();
         }
-      } catch (...) {  // the progress callback threw: stop the trees, then rethrow
-        run.halt.request_stop();
+      } catch (...) {             // a thread could not start, or the progress callback threw
+        run.halt.request_stop();  // the started threads stop within an iteration, then join
         throw;
       }
     }
@@ -165,9 +181,19 @@ class TreeForest {
     return std::find(more.begin(), more.end(), 1) != more.end();
   }
 
+  /// Every tree grafts `policy` (`Planner::graft`); returns the actions added in all.
+  std::size_t graft(const PolicyType& policy) {
+    std::size_t added = 0;
+    for (auto& t : trees_) added += t->graft(policy);
+    choose_best();
+    return added;
+  }
+
   /// Every tree restarted from its root with its seed.
   void reset() {
     for (auto& t : trees_) t->reset();
+    grown_.assign(trees_.size(), 0);
+    for (auto& r : rounds_) r = {};
     chosen_ = 0;
     profile_ = {.threads = threads_};
   }
@@ -221,6 +247,8 @@ class TreeForest {
     std::atomic<std::uint64_t> stop_at{never};
     std::atomic<unsigned> running;
     std::atomic<std::uint64_t> version{0};  ///< bumped for every report from another thread
+    std::mutex share;                       ///< guards the forest's rounds_
+    std::condition_variable shared;         ///< a tree published a round or finished
   };
 
   void publish(Run& run, std::size_t i) {
@@ -256,6 +284,13 @@ class TreeForest {
     const auto finish = [&](StopReason r) {
       l.finished = true;
       l.reason = r;
+      if (share_every_ > 0) {   // its last state stands for the rounds it will not reach
+        Snapshot last{-1, {}};  // a tree that threw offers nothing
+        if (!l.error) last = {trees_[i]->value(), trees_[i]->policy()};
+        const std::lock_guard lock(run.share);
+        rounds_[i].last = std::move(last);
+        run.shared.notify_all();
+      }
       return false;
     };
     if (const auto r = value_reached(run.limits, trees_[i]->value())) {
@@ -280,14 +315,58 @@ class TreeForest {
       return finish(StopReason::stop_request);
     }
     l.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
-    publish(run, i);
     if (r.reason == StopReason::iterations) {
       ++l.done;
-      return true;
+      if (share_every_ > 0 && ++grown_[i] % share_every_ == 0) share(run, i);
     }
+    publish(run, i);
+    if (r.reason == StopReason::iterations) return true;
     if (r.reason == StopReason::target || r.reason == StopReason::optimal)
       return true;  // next call records it
     return finish(r.reason);
+  }
+
+  /// Tree i at round m (m R iterations, counted over all solves): publishes its value and
+  /// policy for round m, waits until every other tree has published round m - 1 (or
+  /// finished: then its last state stands for the rounds it did not reach) and grafts the
+  /// best of those (the highest value, the first tree on a tie) if it beats its own round
+  /// m - 1. What it grafts depends on iteration counts alone, never on timing.
+  void share(Run& run, std::size_t i) {
+    const std::uint64_t m = grown_[i] / share_every_;
+    Snapshot own{trees_[i]->value(), trees_[i]->policy()};
+    std::optional<PolicyType> take;
+    {
+      std::unique_lock lock(run.share);
+      Rounds& mine = rounds_[i];
+      mine.kept.push_back(std::move(own));
+      ++mine.published;
+      run.shared.notify_all();
+      if (m < 2) return;
+      const auto at = [&](std::size_t j) -> const Snapshot* {  // tree j's round m - 1
+        const Rounds& r = rounds_[j];
+        if (r.published >= m - 1) return &r.kept[m - 2 - r.first];
+        return r.last ? &*r.last : nullptr;
+      };
+      run.shared.wait(lock, [&] {
+        for (std::size_t j = 0; j < trees_.size(); ++j)
+          if (j != i && at(j) == nullptr) return false;
+        return true;
+      });
+      const Snapshot* best = nullptr;
+      for (std::size_t j = 0; j < trees_.size(); ++j)
+        if (j != i && (best == nullptr || at(j)->value > best->value)) best = at(j);
+      if (best != nullptr && best->value > at(i)->value + 1e-12) take = best->policy;
+      // Rounds every tree has moved past are needed no more: a tree that has published round
+      // p may still wait for the others' round p - 1 (in this solve or the next).
+      std::uint64_t oldest = never;
+      for (const Rounds& r : rounds_) oldest = std::min(oldest, r.published);
+      for (Rounds& r : rounds_)
+        while (!r.kept.empty() && r.first + 2 < oldest) {
+          r.kept.pop_front();
+          ++r.first;
+        }
+    }
+    if (take) trees_[i]->graft(*take);
   }
 
   /// Picks the chosen tree and the solve's stop reason (rules in the class comment).
@@ -318,8 +397,24 @@ class TreeForest {
       if (trees_[i]->value() > trees_[chosen_]->value()) chosen_ = i;
   }
 
+  /// A tree's value and policy at one round, for the others to graft.
+  struct Snapshot {
+    double value;
+    PolicyType policy;
+  };
+  /// Tree i's published rounds: kept[k] is round first + k + 1; `last`, once it has finished.
+  struct Rounds {
+    std::deque<Snapshot> kept;
+    std::uint64_t first = 0;
+    std::uint64_t published = 0;
+    std::optional<Snapshot> last;
+  };
+
   std::vector<std::unique_ptr<Planner>> trees_;
   unsigned threads_;
+  std::uint64_t share_every_;
+  std::vector<std::uint64_t> grown_;  ///< tree i's iterations over all solves
+  std::vector<Rounds> rounds_;
   std::size_t chosen_ = 0;
   ForestProfile profile_;
 };
