@@ -197,7 +197,9 @@ TEST_SUITE("cli") {
           Case{"--seed -1", "--seed"}, Case{"--iterations -3", "--iterations"},
           Case{"--evaluate 0", "--evaluate"}, Case{"--report xml", "--report"},
           Case{"--target 2", "--target"}, Case{"--threads 5000", "--threads"},
-          Case{"--threads -1", "--threads"}}) {
+          Case{"--threads -1", "--threads"}, Case{"--trees 5000", "--trees"},
+          Case{"--trees -1", "--trees"}, Case{"--share-every -1", "--share-every"},
+          Case{"--share-every x", "--share-every"}}) {
       std::string args = c.args;
       if (args.find("--env") == std::string::npos) args = "--env door-key " + args;
       if (args.find("--iterations") == std::string::npos) args += " --iterations 1";

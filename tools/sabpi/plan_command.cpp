@@ -394,6 +394,7 @@ SABPI_REGISTER_COMMAND(plan, [](CLI::App& parent) -> sabpi::cli::Run {
   cmd->add_option("--share-every", opt->params.share_every,
                   "with several trees: every this many of its iterations a tree grafts the best "
                   "policy the others had the time before, if better than its own (0: never)")
+      ->check(at_least(0))
       ->default_str(std::to_string(defaults.share_every));
   // MCTS-PW's knobs (docs/baselines.md), named after MctsParams' fields.
   const sabpi::MctsParams mcts_defaults;
