@@ -10,11 +10,12 @@
 // value of all its runs in this benchmark (every run is anytime, and the longest budget is the
 // same for all); a run's time to 0.99 is when its value first reached 0.99 times that, from the
 // progress callback, or missing when it did not within the budget. "Nodes to 0.99" is the tree's
-// size at that moment: the same for the same seed and thread count whatever the machine's load,
-// so it compares how fast the trees of two thread counts converge per step, without the timing
-// noise (a run that did not reach counts with its final size, so the median stays a lower
-// bound). The runs alternate thread counts seed by seed, so that a change of machine load hits
-// all counts alike.
+// size at that moment: for one tree the same for the same seed and thread count whatever the
+// machine's load, so it compares how fast the trees of two thread counts converge per step,
+// without the timing noise (a run that did not reach counts with its final size, so the median
+// stays a lower bound). For a forest it adds up all trees' nodes at the report, and the other
+// trees' share of that depends on timing. The runs alternate thread counts seed by seed, so
+// that a change of machine load hits all counts alike.
 //
 // `--trees` is SolverParams::trees: 0 (the default) grows one tree per thread (a forest,
 // docs/parallel.md), 1 one tree shared by all threads. A forest has no serial part but its

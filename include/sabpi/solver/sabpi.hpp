@@ -249,7 +249,7 @@ class BeliefTreePlanner {
                               "(needs ParallelExpander and ParallelSampler); use 1");
       }
     }
-    reset();
+    if (!forest_) reset();  // each tree of a forest reset itself when it was made
   }
 
   /// Whether this planner's components allow `SolverParams::threads` >= 2.

@@ -127,30 +127,27 @@ class TreeForest {
       }
       progress(p);
     };
-    {
-      std::vector<std::jthread> workers;
-      workers.reserve(threads_ - 1);
-      run.running.store(threads_ - 1);
-      try {
-        for (unsigned t = 1; t < threads_; ++t)
-          workers.emplace_back([this, &run, t] {
+    run.running.store(threads_ - 1);
+    on_threads(
+        [&](unsigned t) {
+          if (t != 0) {
             grow_lanes(run, t, {});
             run.running.fetch_sub(1);
             run.version.fetch_add(1);
             run.version.notify_all();
-          });
-        grow_lanes(run, 0, report);
-        // This thread's trees are done: report the others' iterations until they are too.
-        for (std::uint64_t seen = run.version.load(); run.running.load() > 0;) {
-          run.version.wait(seen);
-          seen = run.version.load();
-          report();
-        }
-      } catch (...) {             // a thread could not start, or the progress callback threw
-        run.halt.request_stop();  // the started threads stop within an iteration, then join
-        throw;
-      }
-    }
+            return;
+          }
+          grow_lanes(run, 0, report);
+          // This thread's trees are done: report the others' iterations until they are too.
+          for (std::uint64_t seen = run.version.load(); run.running.load() > 0;) {
+            run.version.wait(seen);
+            seen = run.version.load();
+            report();
+          }
+        },
+        // a thread could not start, or the progress callback threw: the started threads
+        // stop within an iteration
+        [&] { run.halt.request_stop(); });
     profile_.wall_seconds += elapsed();
     for (const Lane& l : run.lanes) profile_.busy_seconds += l.busy_seconds;
     for (const Lane& l : run.lanes)
@@ -170,11 +167,7 @@ class TreeForest {
           errors[i] = std::current_exception();
         }
     };
-    {
-      std::vector<std::jthread> workers;
-      for (unsigned t = 1; t < threads_; ++t) workers.emplace_back(grow, t);
-      grow(0);
-    }
+    on_threads(grow, [] {});
     for (const auto& e : errors)
       if (e) std::rethrow_exception(e);
     choose_best();
@@ -257,6 +250,23 @@ class TreeForest {
     l.value.store(trees_[i]->value(), std::memory_order_relaxed);
     l.nodes.store(s.nodes, std::memory_order_relaxed);
     l.iterations.store(s.iterations, std::memory_order_relaxed);
+  }
+
+  /// Runs body(t) for every t in [0, threads): t >= 1 each on a thread of its own, t = 0 on
+  /// the caller, and returns when all have returned. If a thread cannot start or body(0)
+  /// throws, `stop` runs (it must make the other bodies return soon) and the exception
+  /// propagates once they have.
+  template <class Body, class Stop>
+  void on_threads(const Body& body, const Stop& stop) {
+    std::vector<std::jthread> workers;
+    workers.reserve(threads_ - 1);
+    try {
+      for (unsigned t = 1; t < threads_; ++t) workers.emplace_back(body, t);
+      body(0U);
+    } catch (...) {
+      stop();
+      throw;  // after `workers` has joined them
+    }
   }
 
   /// Thread t's trees (t, t + threads, ...), one iteration each in turn, until all are done.
