@@ -66,6 +66,8 @@ struct Run {
   double final_value = 0;
   double serial_work = 0;
   std::size_t final_nodes = 0;
+  std::uint64_t iterations = 0;
+  double schedule_efficiency = 0;  ///< a --model run: work / (trees x modelled wall)
   struct Rise {
     double seconds;
     double value;
@@ -76,8 +78,46 @@ struct Run {
 
 std::optional<std::uint64_t> share_every;  ///< --share-every, if given
 
+/// The wall time of a forest's last solve had every tree a thread of its own, from the trees'
+/// measured work per sharing round (ForestProfile::rounds) and the sharing rule: a tree at round
+/// m >= 2 waits until every other tree has published round m - 1 or finished. The critical
+/// section's thread-seconds are added whole, as if no thread ever overlapped with another's.
+double modelled_wall(const sabpi::ForestProfile& profile) {
+  const auto& work = profile.rounds;
+  const std::size_t n = work.size();
+  // at[i][k]: when tree i published round k (k >= 1) and could go on; done[i]: when it finished
+  std::vector<std::vector<double>> at(n);
+  std::vector<double> done(n, 0);
+  std::size_t deepest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    at[i].assign(work[i].size(), 0);
+    deepest = std::max(deepest, work[i].size());
+  }
+  // tree j's round r, or its end if it finished before publishing round r
+  const auto available = [&](std::size_t j, std::size_t r) {
+    return r < at[j].size() ? at[j][r] : done[j];
+  };
+  for (std::size_t k = 1; k <= deepest; ++k) {
+    // the trees that finish after round k - 1 first: a later round may wait for them
+    for (std::size_t i = 0; i < n; ++i)
+      if (work[i].size() == k) done[i] = at[i][k - 1] + work[i][k - 1];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (k >= work[i].size()) continue;
+      double t = at[i][k - 1] + work[i][k - 1];
+      if (k >= 2)
+        for (std::size_t j = 0; j < n; ++j)
+          if (j != i) t = std::max(t, available(j, k - 1));
+      at[i][k] = t;
+    }
+  }
+  double wall = 0;
+  for (double d : done) wall = std::max(wall, d);
+  return wall + profile.serial_seconds;
+}
+
 template <class P>
-Run run(P problem, unsigned threads, unsigned trees, std::uint64_t seed, double seconds) {
+Run run(P problem, unsigned threads, unsigned trees, std::uint64_t seed, double seconds,
+        std::uint64_t iterations = 0) {
   sabpi::SolverParams params;
   if (share_every) params.share_every = *share_every;
   params.threads = threads;
@@ -86,6 +126,10 @@ Run run(P problem, unsigned threads, unsigned trees, std::uint64_t seed, double 
   sabpi::SaBPI<typename P::DynamicsType, typename P::ModelType> solver(std::move(problem), params);
   sabpi::Limits limits;
   limits.seconds = seconds;
+  if (iterations > 0) {  // a --model run: the iterations of a one-tree solve, in any time
+    limits.seconds = std::numeric_limits<double>::infinity();
+    limits.iterations = iterations;
+  }
   Run out;
   out.trace.push_back({0, solver.value(), solver.statistics().nodes});
   const auto result = solver.solve(limits, [&](const sabpi::Progress& p) {
@@ -94,8 +138,15 @@ Run run(P problem, unsigned threads, unsigned trees, std::uint64_t seed, double 
   out.final_nodes = result.statistics.nodes;
   out.seconds = result.seconds;
   out.final_value = result.value;
+  out.iterations = result.statistics.iterations;
   out.steps_per_second = static_cast<double>(result.statistics.expansions) / result.seconds;
-  if (solver.num_trees() > 1) {
+  if (iterations > 0) {
+    const auto& profile = solver.forest_profile();
+    const double wall = modelled_wall(profile);
+    out.steps_per_second = static_cast<double>(result.statistics.expansions) / wall;
+    out.serial_work = profile.serial_seconds / profile.busy_seconds;
+    out.schedule_efficiency = profile.busy_seconds / (static_cast<double>(trees) * wall);
+  } else if (solver.num_trees() > 1) {
     out.serial_work = solver.forest_profile().idle_share();
   } else {
     const auto& profile = solver.parallel_profile();
@@ -107,11 +158,14 @@ Run run(P problem, unsigned threads, unsigned trees, std::uint64_t seed, double 
 }
 
 Run run_named(const std::string& name, unsigned threads, unsigned trees, std::uint64_t seed,
-              double seconds) {
-  if (name == "door-key") return run(sabpi::door_key(), threads, trees, seed, seconds);
-  if (name == "fork") return run(sabpi::fork(), threads, trees, seed, seconds);
-  if (name == "rock-sample") return run(sabpi::rock_sample(), threads, trees, seed, seconds);
-  if (name == "fire-detection") return run(sabpi::fire_detection(), threads, trees, seed, seconds);
+              double seconds, std::uint64_t iterations = 0) {
+  const auto go = [&](auto problem) {
+    return run(std::move(problem), threads, trees, seed, seconds, iterations);
+  };
+  if (name == "door-key") return go(sabpi::door_key());
+  if (name == "fork") return go(sabpi::fork());
+  if (name == "rock-sample") return go(sabpi::rock_sample());
+  if (name == "fire-detection") return go(sabpi::fire_detection());
   throw std::invalid_argument("unknown problem '" + name + "'");
 }
 
@@ -154,6 +208,8 @@ int main(int argc, char** argv) try {
   const double seconds = args.num("seconds", 5);
   const auto trees = static_cast<unsigned>(args.num("trees", 0));
   if (args.has("share-every")) share_every = static_cast<std::uint64_t>(args.num("share-every", 0));
+  std::vector<unsigned> models;  // --model: tree counts to model on more threads than there are
+  for (double n : args.list("model", {})) models.push_back(static_cast<unsigned>(n));
   std::vector<unsigned> thread_counts;
   if (args.has("threads")) {
     for (double t : args.list("threads", {})) thread_counts.push_back(static_cast<unsigned>(t));
@@ -162,6 +218,8 @@ int main(int argc, char** argv) try {
     for (unsigned t = 1; t <= cores; t *= 2) thread_counts.push_back(t);
     if (thread_counts.back() != cores) thread_counts.push_back(cores);
   }
+  if (!models.empty() && thread_counts.front() != 1)
+    throw std::invalid_argument("--model needs 1 as the first of --threads");
 
   std::vector<std::string> table;
   for (const std::string& name : problems) {
@@ -211,10 +269,39 @@ int main(int argc, char** argv) try {
       std::cout << j.dump() << std::endl;
       table.push_back(
           "| " + name + " | " + std::to_string(t) + " | " + fixed(rate[t], 0) + " | " +
-          fixed(rate[t] / rate[thread_counts.front()], 2) + " | " + fixed(reach[t], 2) + " (" +
+          fixed(rate[t] / rate[thread_counts.front()], 2) + " | " + fixed(reach[t], 3) + " (" +
           std::to_string(reached) + "/" + std::to_string(seeds) + ") | " +
           fixed(reach[thread_counts.front()] / reach[t], 2) + " | " + fixed(median(nodes), 0) +
           " | " + (t > 1 ? fixed(100 * s, 1) + " % | " + fixed(amdahl(16), 1) : "- | -") + " |");
+    }
+    // Modelled: n trees grown here on all cores for as many iterations each as the one-thread
+    // solve of the seed did, their wall time on n threads modelled (modelled_wall).
+    const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+    for (unsigned n : models) {
+      std::vector<double> rates, locked, efficiency;
+      for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+        const Run& one = runs[1][seed - 1];
+        const Run r =
+            run_named(name, cores, n, seed, seconds, std::max<std::uint64_t>(1, one.iterations));
+        rates.push_back(r.steps_per_second);
+        locked.push_back(r.serial_work);
+        efficiency.push_back(r.schedule_efficiency);
+      }
+      const double speedup = median(rates) / rate[1];
+      nlohmann::ordered_json j;
+      j["problem"] = name;
+      j["modelled_threads"] = n;
+      j["trees"] = n;
+      j["seeds"] = seeds;
+      j["steps_per_second"] = median(rates);
+      j["speedup_steps"] = speedup;
+      j["critical_section_share"] = median(locked);
+      j["schedule_efficiency"] = median(efficiency);
+      std::cout << j.dump() << std::endl;
+      table.push_back("| " + name + " | " + std::to_string(n) + " (modelled) | " +
+                      fixed(median(rates), 0) + " | " + fixed(speedup, 2) + " | - | - | - | " +
+                      fixed(100 * median(locked), 3) + " % critical section, waits " +
+                      fixed(100 * (1 - median(efficiency)), 1) + " % | - |");
     }
   }
   std::cout

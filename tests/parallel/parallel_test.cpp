@@ -433,6 +433,36 @@ TEST_SUITE("parallel") {
     CHECK(run(2) == first);
   }
 
+  TEST_CASE("a forest's profile holds each tree's work per sharing round") {
+    sabpi::SolverParams params;
+    params.threads = 2;
+    params.trees = 2;
+    params.share_every = 20;
+    SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> solver(
+        sabpi::rock_sample(), params);
+    sabpi::Limits limits;
+    limits.iterations = 45;  // rounds at 20 and 40, then 5 more iterations
+    REQUIRE(solver.solve(limits).reason == sabpi::StopReason::iterations);
+    const sabpi::ForestProfile& profile = solver.forest_profile();
+    REQUIRE(profile.rounds.size() == 2);
+    double work = 0;
+    for (const auto& tree : profile.rounds) {
+      CHECK(tree.size() == 3);
+      for (double seconds : tree) {
+        CHECK(seconds > 0);
+        work += seconds;
+      }
+    }
+    CHECK(work == doctest::Approx(profile.busy_seconds));
+    CHECK(profile.serial_seconds >= 0);
+    CHECK(profile.serial_seconds < profile.busy_seconds);
+    params.share_every = 0;  // no rounds, no record of them
+    SaBPI<sabpi::RockSampleDynamics, sabpi::RockSampleModel<sabpi::ExplicitDfa>> apart(
+        sabpi::rock_sample(), params);
+    apart.solve(limits);
+    CHECK(apart.forest_profile().rounds.empty());
+  }
+
   TEST_CASE("limits hold on several trees, and a progress callback that throws stops them") {
     sabpi::SolverParams params;
     params.threads = 2;

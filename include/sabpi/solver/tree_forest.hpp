@@ -37,12 +37,21 @@ inline std::uint64_t forest_tree_seed(std::uint64_t seed, unsigned i) {
   return s;
 }
 
-/// Where a forest's thread time went: in its trees' iterations, or not (waiting for slower
-/// trees at a sharing round or at the end of a solve, grafting, the caller's bookkeeping).
+/// Where a forest's thread time went: in its trees' iterations and grafts, or not (waiting for
+/// slower trees at a sharing round or at the end of a solve, the caller's bookkeeping).
 struct ForestProfile {
   double wall_seconds = 0;  ///< of the forest's solves
-  double busy_seconds = 0;  ///< thread-seconds in the trees' iterations
+  double busy_seconds = 0;  ///< thread-seconds in the trees' iterations and grafts
   unsigned threads = 0;
+  /// Thread-seconds in the sharing rounds' critical section, which one thread at a time runs:
+  /// the forest's only serial part.
+  double serial_seconds = 0;
+  /// Of the last solve, when the trees share: rounds[i][k] is the thread-seconds tree i spent
+  /// growing (and grafting) from its k-th sharing round of the solve to the next (the solve's
+  /// start counts as round 0, the last entry runs to its end). With the rule that a tree at
+  /// round m waits for the others' round m - 1, this is what the schedule on more threads than
+  /// this machine has can be modelled from (bench_parallel --model).
+  std::vector<std::vector<double>> rounds;
 
   /// The share of the threads' time not spent growing a tree: 0 when every thread grew a tree
   /// for the whole solve.
@@ -149,7 +158,12 @@ class TreeForest {
         // stop within an iteration
         [&] { run.halt.request_stop(); });
     profile_.wall_seconds += elapsed();
-    for (const Lane& l : run.lanes) profile_.busy_seconds += l.busy_seconds;
+    profile_.rounds.clear();
+    for (Lane& l : run.lanes) {
+      profile_.busy_seconds += l.busy_seconds;
+      profile_.serial_seconds += l.serial_seconds;
+      if (share_every_ > 0) profile_.rounds.push_back(std::move(l.rounds));
+    }
     for (const Lane& l : run.lanes)
       if (l.error) std::rethrow_exception(l.error);
     const StopReason reason = choose(run);
@@ -188,7 +202,8 @@ class TreeForest {
     grown_.assign(trees_.size(), 0);
     for (auto& r : rounds_) r = {};
     chosen_ = 0;
-    profile_ = {.threads = threads_};
+    profile_ = ForestProfile{};
+    profile_.threads = threads_;
   }
 
   /// The tree whose policy is the answer (rules above).
@@ -224,6 +239,8 @@ class TreeForest {
     StopReason reason = StopReason::iterations;
     std::exception_ptr error;
     double busy_seconds = 0;
+    double serial_seconds = 0;        ///< in the sharing lock, not waiting
+    std::vector<double> rounds{0.0};  ///< busy seconds per sharing round (ForestProfile::rounds)
     std::atomic<double> value{0};
     std::atomic<std::size_t> nodes{0};
     std::atomic<std::uint64_t> iterations{0};
@@ -324,7 +341,10 @@ class TreeForest {
       run.halt.request_stop();
       return finish(StopReason::stop_request);
     }
-    l.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
+    const double busy =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
+    l.busy_seconds += busy;
+    l.rounds.back() += busy;
     if (r.reason == StopReason::iterations) {
       ++l.done;
       if (share_every_ > 0 && ++grown_[i] % share_every_ == 0) share(run, i);
@@ -342,41 +362,62 @@ class TreeForest {
   /// best of those (the highest value, the first tree on a tie) if it beats its own round
   /// m - 1. What it grafts depends on iteration counts alone, never on timing.
   void share(Run& run, std::size_t i) {
+    using clock = std::chrono::steady_clock;
+    const auto seconds = [](clock::time_point from) {
+      return std::chrono::duration<double>(clock::now() - from).count();
+    };
+    Lane& l = run.lanes[i];
     const std::uint64_t m = grown_[i] / share_every_;
     Snapshot own{trees_[i]->value(), trees_[i]->policy()};
-    std::optional<PolicyType> take;
+    const Snapshot* take = nullptr;
     {
       std::unique_lock lock(run.share);
+      auto held = clock::now();
       Rounds& mine = rounds_[i];
       mine.kept.push_back(std::move(own));
       ++mine.published;
       run.shared.notify_all();
-      if (m < 2) return;
-      const auto at = [&](std::size_t j) -> const Snapshot* {  // tree j's round m - 1
-        const Rounds& r = rounds_[j];
-        if (r.published >= m - 1) return &r.kept[m - 2 - r.first];
-        return r.last ? &*r.last : nullptr;
-      };
-      run.shared.wait(lock, [&] {
-        for (std::size_t j = 0; j < trees_.size(); ++j)
-          if (j != i && at(j) == nullptr) return false;
-        return true;
-      });
-      const Snapshot* best = nullptr;
-      for (std::size_t j = 0; j < trees_.size(); ++j)
-        if (j != i && (best == nullptr || at(j)->value > best->value)) best = at(j);
-      if (best != nullptr && best->value > at(i)->value + 1e-12) take = best->policy;
-      // Rounds every tree has moved past are needed no more: a tree that has published round
-      // p may still wait for the others' round p - 1 (in this solve or the next).
-      std::uint64_t oldest = never;
-      for (const Rounds& r : rounds_) oldest = std::min(oldest, r.published);
-      for (Rounds& r : rounds_)
-        while (!r.kept.empty() && r.first + 2 < oldest) {
-          r.kept.pop_front();
-          ++r.first;
+      if (m >= 2) {
+        const auto at = [&](std::size_t j) -> const Snapshot* {  // tree j's round m - 1
+          const Rounds& r = rounds_[j];
+          if (r.published >= m - 1) return &r.kept[m - 2 - r.first];
+          return r.last ? &*r.last : nullptr;
+        };
+        const auto ready = [&] {
+          for (std::size_t j = 0; j < trees_.size(); ++j)
+            if (j != i && at(j) == nullptr) return false;
+          return true;
+        };
+        if (!ready()) {
+          l.serial_seconds += seconds(held);
+          run.shared.wait(lock, ready);
+          held = clock::now();
         }
+        const Snapshot* best = nullptr;
+        for (std::size_t j = 0; j < trees_.size(); ++j)
+          if (j != i && (best == nullptr || at(j)->value > best->value)) best = at(j);
+        if (best != nullptr && best->value > at(i)->value + 1e-12) take = best;
+        // Rounds every tree has moved past are needed no more: a tree that has published round
+        // p may still wait for the others' round p - 1 (in this solve or the next). So `take`,
+        // a round m - 1 (or a finished tree's last state, replaced only between solves), stays
+        // until this tree publishes round m + 1, and it is grafted outside the lock (a deque's
+        // elements stay where they are when others are added or removed).
+        std::uint64_t oldest = never;
+        for (const Rounds& r : rounds_) oldest = std::min(oldest, r.published);
+        for (Rounds& r : rounds_)
+          while (!r.kept.empty() && r.first + 2 < oldest) {
+            r.kept.pop_front();
+            ++r.first;
+          }
+      }
+      l.serial_seconds += seconds(held);
     }
-    if (take) trees_[i]->graft(*take);
+    const auto grafting = clock::now();
+    if (take != nullptr) trees_[i]->graft(take->policy);
+    const double graft = seconds(grafting);
+    l.busy_seconds += graft;
+    l.rounds.back() += graft;
+    l.rounds.push_back(0);
   }
 
   /// Picks the chosen tree and the solve's stop reason (rules in the class comment).
