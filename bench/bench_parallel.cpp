@@ -32,10 +32,22 @@
 // over the threads, so this overstates it). Amdahl's bound for n threads is then 1 / (serial_work +
 // (1 - serial_work) / n).
 //
+// `--model N,...` states what N threads would do, from measurement, on a machine with fewer
+// cores: for each seed, N sharing trees are grown here on all cores, each for as many iterations
+// as the seed's one-thread solve did. What each tree grafts depends on iteration counts alone,
+// so these are the trees N threads would grow. The forest records each tree's work per sharing
+// round (ForestProfile::rounds); the wall time on N threads is modelled from it with the rule
+// that a tree at round m waits for every other tree's round m - 1, plus all the thread-seconds
+// in the sharing lock (the serial part, as if it never overlapped with anything). Reported: the
+// steps per second that gives against one thread's, the lock's share of the work and the share
+// lost to the waits. The work is measured with this machine's cores all busy, so it includes
+// their contention for the memory system, but not that of N cores.
+//
 // Usage: bench_parallel [--problems door-key,fork,rock-sample,fire-detection] [--seeds 3]
 //                       [--seconds 5] [--threads 1,2,...]   (default: 1, 2, 4, ... up to cores)
 //                       [--trees 0]   (0: one tree per thread; 1: one shared tree)
 //                       [--share-every R]   (SolverParams::share_every; default its default)
+//                       [--model 16,...]   (also model these tree counts; needs --threads 1,...)
 // Prints one JSON object per (problem, thread count), one per line, then a Markdown table.
 
 #include <algorithm>
@@ -220,6 +232,10 @@ int main(int argc, char** argv) try {
   }
   if (!models.empty() && thread_counts.front() != 1)
     throw std::invalid_argument("--model needs 1 as the first of --threads");
+  if (!models.empty() && share_every && *share_every == 0)
+    throw std::invalid_argument("--model models the sharing rounds: not with --share-every 0");
+  for (unsigned n : models)
+    if (n < 2) throw std::invalid_argument("--model: tree counts of 2 or more");
 
   std::vector<std::string> table;
   for (const std::string& name : problems) {

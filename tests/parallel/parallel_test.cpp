@@ -520,6 +520,12 @@ TEST_SUITE("parallel") {
     CHECK(taker.value() >= policy.value() - 1e-12);
     CHECK(taker.value() >= before);
     check_sound(taker, 14);
+    // What a tree holds already is not added again: not the same policy a second time, nor a
+    // tree's own policy.
+    const auto nodes = taker.statistics().nodes;
+    CHECK(taker.graft(policy) == 0);
+    CHECK(taker.statistics().nodes == nodes);
+    CHECK(giver.graft(policy) == 0);
     // It goes on growing from there; a policy of nothing adds nothing.
     taker.solve(limits);
     CHECK(taker.value() >= policy.value() - 1e-12);

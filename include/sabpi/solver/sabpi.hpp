@@ -352,7 +352,10 @@ class BeliefTreePlanner {
   /// observation codes, the values backed up exactly as for any action. A policy of this
   /// problem (from another tree of it, or a file) is reproduced exactly, so the value becomes
   /// at least the policy's; of another problem, whatever its controls reach here is added,
-  /// with its own exact value. Returns the actions added. With several trees, each grafts it.
+  /// with its own exact value. An action the tree holds already (the same control for the
+  /// same steps from the same node) is not added again: the graft goes on below it, so what
+  /// another tree improved below a policy both hold joins what this one grew there. Returns
+  /// the actions added. With several trees, each grafts it.
   std::size_t graft(const PolicyType& policy) {
     if (forest_) return forest_->graft(policy);
     std::size_t added = 0;
@@ -363,9 +366,12 @@ class BeliefTreePlanner {
       stack.pop_back();
       const auto& step = policy.node(i);
       if (!step.acts || step.steps == 0 || !expandable(n)) continue;
-      const ActionId a = extend(n, step.u, step.steps, false);
-      if (a == no_id) continue;
-      ++added;
+      ActionId a = held(n, step.u, step.steps);
+      if (a == no_id) {
+        a = extend(n, step.u, step.steps, false);
+        if (a == no_id) continue;
+        ++added;
+      }
       const auto [c0, c1] = tree_.children(a);
       for (std::uint32_t q = step.first_child; q < step.first_child + step.num_children; ++q) {
         const auto& child = policy.node(q);
@@ -781,6 +787,19 @@ class BeliefTreePlanner {
     const Control u = sampler_.sample_control(rng_);
     const double t = sampler_.sample_duration(rng_, params_.t_prop);
     extend(n, u, steps_for(t, params_.dt), local);
+  }
+
+  /// The action of node n that holds u for `steps` steps, if the tree has one: the same
+  /// propagation, so a graft goes on below it instead of adding it again (and what the graft
+  /// brings below it meets what this tree grew there). no_id when controls cannot be compared.
+  ActionId held(NodeId n, const Control& u, std::uint32_t steps) const {
+    if constexpr (std::equality_comparable<Control>) {
+      for (ActionId a = tree_.node(n).first_action; a != no_id; a = tree_.action(a).next_sibling) {
+        const auto& data = tree_.action(a).data;
+        if (data.steps == steps && Control(data.u) == u) return a;
+      }
+    }
+    return no_id;
   }
 
   /// Holds u from node n for up to max_steps, adds the action and its outcomes, backs up,
