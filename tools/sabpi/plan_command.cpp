@@ -188,6 +188,7 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
 
   const auto& stats = result.statistics;
   const bool interrupted = sabpi::cli::interrupted();
+  const unsigned trees = opt.algorithm == "mcts" ? 1U : opt.params.resolved_trees();
   if (opt.report == "json") {
     nlohmann::ordered_json j;
     j["env"] = opt.env;
@@ -206,7 +207,7 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     j["dt"] = opt.params.dt;
     j["nn_approximation"] = opt.params.nn_approximation;
     j["threads"] = opt.params.resolved_threads();
-    j["trees"] = opt.algorithm == "mcts" ? 1U : opt.params.resolved_trees();
+    j["trees"] = trees;
     j["share_every"] = opt.params.share_every;
     if (opt.algorithm == "mcts") {
       const sabpi::MctsParams& m = opt.mcts;
@@ -246,7 +247,6 @@ int run_solver(const sabpi::solvers::AnyProblem& problem, const PlanOptions& opt
     std::cout << j.dump() << '\n';
   } else {
     const auto& p = opt.params;
-    const unsigned trees = opt.algorithm == "mcts" ? 1U : p.resolved_trees();
     const std::string trees_note =
         trees > 1 ? " over " + std::to_string(trees) + " trees" : std::string();
     std::cout << "env          " << opt.env << '\n'
